@@ -78,3 +78,4 @@ class AeroInputs:
     r_rps: np.ndarray
     surfaces_deg: np.ndarray   # (..., n_surfaces)
     weight_lbf: np.ndarray
+    thrust_lbf: np.ndarray | None = None   # total thrust: a motor's jet changes base drag (power-on/off)

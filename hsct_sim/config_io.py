@@ -1,4 +1,12 @@
-"""Reading configuration and data files: YAML, with errors that name the file and field."""
+"""Reading configuration and data files: YAML, with errors that name the file and field.
+
+Numbers are named with their unit (``s_ft2``, ``arc_bs_in``, ``weight_lbf``).
+The core computes in the report's English units, but any such key may instead
+be given in SI under the SI unit's name (``s_m2``, ``arc_bs_m``, ``weight_N``,
+or ``mass_kg`` for a sea-level weight): :func:`number` converts it, so a vehicle
+from an SI source (the rocket of the state-space paper) keeps its numbers as
+published.  Giving both forms of one key is an error.
+"""
 from __future__ import annotations
 
 import os
@@ -57,9 +65,36 @@ def load_yaml(path) -> dict:
     return data
 
 
+# English unit suffix -> (SI suffix, SI value -> English value).  Exact definitions:
+# 1 ft = 0.3048 m, 1 in = 0.0254 m, 1 lbf = 4.4482216152605 N, 1 slug = 1 lbf s^2/ft.
+_FT_M = 0.3048
+_LBF_N = 4.4482216152605
+_SLUG_KG = _LBF_N / _FT_M
+G0_MPS2 = 9.80665           # standard gravity: a mass in kg given for a sea-level weight
+SI_ALTERNATIVES = {
+    "ft": ("m", 1.0 / _FT_M), "in": ("m", 1.0 / 0.0254), "ft2": ("m2", 1.0 / _FT_M ** 2),
+    "fps": ("mps", 1.0 / _FT_M), "fps2": ("mps2", 1.0 / _FT_M), "lbf": ("N", 1.0 / _LBF_N),
+    "slug": ("kg", 1.0 / _SLUG_KG), "slugft2": ("kgm2", 1.0 / (_SLUG_KG * _FT_M ** 2)),
+    "psf": ("Pa", _FT_M ** 2 / _LBF_N), "slugft3": ("kgm3", _FT_M ** 3 / _SLUG_KG),
+}
+
+
+def si_alternatives(key: str) -> list:
+    """The SI spellings of an English-unit key, each with its factor to the English unit."""
+    stem, _, suffix = key.rpartition("_")
+    if not stem or suffix not in SI_ALTERNATIVES:
+        return []
+    si_suffix, factor = SI_ALTERNATIVES[suffix]
+    out = [(f"{stem}_{si_suffix}", factor)]
+    if key == "weight_lbf":
+        out.append(("mass_kg", G0_MPS2 / _LBF_N))
+    return out
+
+
 def check_keys(data: dict, allowed: set, source: str, where: str = "") -> None:
     """Reject unknown keys, so a typo never silently falls back to a default."""
-    unknown = set(data) - set(allowed)
+    allowed = set(allowed) | {alt for key in allowed for alt, _ in si_alternatives(key)}
+    unknown = set(data) - allowed
     if unknown:
         prefix = f"{where}." if where else ""
         raise DataFileError(source, prefix + sorted(unknown)[0],
@@ -82,17 +117,26 @@ def require_mapping(data: dict, key: str, source: str, where: str = "", what: st
     return value
 
 
+def has_number(data: dict, key: str) -> bool:
+    """Whether ``key`` or one of its SI spellings is present."""
+    return any(k in data for k in [key] + [alt for alt, _ in si_alternatives(key)])
+
+
 def number(data: dict, key: str, source: str, where: str = "", default=None) -> float:
     """A finite number from a mapping (or the default when absent and a default is given)."""
     prefix = f"{where}." if where else ""
-    if key not in data:
+    given = [(k, f) for k, f in [(key, 1.0)] + si_alternatives(key) if k in data]
+    if len(given) > 1:
+        raise DataFileError(source, prefix + key, f"given more than once, as {[k for k, _ in given]}")
+    if not given:
         if default is None:
             raise DataFileError(source, prefix + key, "missing")
         return float(default)
+    key, factor = given[0]
     value = data[key]
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise DataFileError(source, prefix + key, f"must be a number, got {value!r}")
     value = float(value)
     if value != value or value in (float("inf"), float("-inf")):
         raise DataFileError(source, prefix + key, "must be finite")
-    return value
+    return value * factor

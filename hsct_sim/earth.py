@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .config_io import check_keys, number, require
+from .config_io import check_keys, has_number, number, require
 from .tables import DataFileError
 
 
@@ -63,7 +63,8 @@ class Earth:
     def from_dict(cls, data: dict, src: str) -> "Earth":
         check_keys(data, {"kind", "rotating", "g0_fps2", "radius_ft", "omega_rps", "gravity", "provenance"}, src, "earth")
         require(data, "provenance", src, "earth")
-        kwargs = {k: number(data, k, src, "earth") for k in ("g0_fps2", "radius_ft", "omega_rps") if k in data}
+        kwargs = {k: number(data, k, src, "earth") for k in ("g0_fps2", "radius_ft", "omega_rps")
+                  if has_number(data, k)}
         kwargs.update({k: data[k] for k in ("kind", "gravity") if k in data})
         if "rotating" in data:
             if not isinstance(data["rotating"], bool):

@@ -36,8 +36,40 @@ from .tables import DataFileError, Table, TableStack
 _ENGINE_KEYS = {"name", "bs_in", "bl_in", "wl_in", "incidence_deg", "toe_deg"}
 
 
+class PlaEngines:
+    """Engines with one power-lever input each and fixed thrust lines (the core's and LINEAR's).
+
+    Needs ``names``, ``positions_arc_ft`` (k, 3), ``thrust_axes`` (k, 3),
+    ``pla_min_deg`` and ``pla_max_deg`` on the class using it.
+    """
+
+    propellant_states: tuple = ()     # fuel burn is not modelled (report chapter 5)
+
+    @property
+    def input_names(self) -> tuple:
+        return tuple(f"PLA{i + 1}" for i in range(len(self.names)))
+
+    @property
+    def input_units(self) -> tuple:
+        return ("deg",) * len(self.names)
+
+    @property
+    def input_min(self) -> np.ndarray:
+        return np.full(len(self.names), self.pla_min_deg)
+
+    @property
+    def input_max(self) -> np.ndarray:
+        return np.full(len(self.names), self.pla_max_deg)
+
+    def forces_arc(self, thrust_lbf, states=None) -> np.ndarray:
+        """Thrust forces and moments about the ARC, body axes (n, 6) (table 4.2; TP-2835 appendix B r x F)."""
+        f_each = thrust_lbf[..., None] * self.thrust_axes                 # (n, k, 3)
+        m_each = cross(self.positions_arc_ft, f_each)
+        return np.concatenate([f_each.sum(axis=-2), m_each.sum(axis=-2)], axis=-1)
+
+
 @dataclass
-class Engines:
+class Engines(PlaEngines):
     names: tuple
     positions_arc_ft: np.ndarray     # (k, 3) engine position relative to the ARC, body axes
     thrust_axes: np.ndarray          # (k, 3) unit thrust direction, body axes
@@ -108,12 +140,6 @@ class Engines:
         plaf = np.minimum(np.maximum(self.filtered_pla_deg(states), self.pla_min_deg), self.pla_max_deg)
         span = self.pla_max_deg - self.pla_min_deg
         return tmin[..., None] + (tmax - tmin)[..., None] * (plaf - self.pla_min_deg) / span
-
-    def forces_arc(self, thrust_lbf) -> np.ndarray:
-        """Thrust-induced forces and moments about the ARC, body axes (n, 6) (table 4.2)."""
-        f_each = thrust_lbf[..., None] * self.thrust_axes                 # (n, k, 3)
-        m_each = cross(self.positions_arc_ft, f_each)
-        return np.concatenate([f_each.sum(axis=-2), m_each.sum(axis=-2)], axis=-1)
 
     @classmethod
     def from_file(cls, path, arc_bs_bl_wl_in) -> "Engines":

@@ -53,5 +53,5 @@ def full_state(model, rigid: np.ndarray, u0) -> np.ndarray:
     x[:S.N_RIGID] = rigid
     if model.engines:
         pla = np.asarray(u0, dtype=float)[model.n_surfaces:]
-        x[S.N_RIGID:] = model.engines.steady_states(pla[None, :])[0]
+        x[S.N_RIGID:] = model.engine_steady_states(pla[None, :])[0]
     return x

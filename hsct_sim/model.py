@@ -15,6 +15,14 @@ form, which conserves inertial energy and angular momentum of a ballistic body;
 ``"report"`` reproduces (2.3)/(2.14) as printed.  With ROTATION off both agree.
 On a rotating Earth the air mass moves with the Earth, so its inertial velocity
 omega_E R cos(lat) east is part of the air-mass velocity of eq. (3.1).
+
+Mass.  The mass, inertias and CG come from :class:`hsct_sim.mass.MassModel` at
+every evaluation: constant for the HSCT, following the propellant states for a
+vehicle that burns what it carries (the rocket's eq. (10)).  As in the rocket
+paper's (1) and (11), the equations use the instantaneous mass and inertia and
+neglect the jet-damping and inertia-rate terms of variable-mass bodies.
+``model.mass``, ``inertia``, ``r_arc_ft`` and ``sensor_offsets_ft`` are the
+values at the start of the run.
 """
 from __future__ import annotations
 
@@ -29,7 +37,7 @@ from .aero_forces import MIN_SPEED_FPS, air_data_at_arc, apparent_mass_matrix, s
 from .atmosphere import atmosphere
 from .earth import Earth
 from .frames import cross, t_bv, to_body
-from .mass import MassProperties
+from .mass import MassModel, MassProperties
 from .rigid_body import (earth_rate_body, euler_rates, flight_path_angles, gravity_force_body,
                          inertial_forces, inertial_mass_matrix, ned_velocity, position_rates,
                          rates_relative_to_local)
@@ -69,21 +77,22 @@ class AircraftModel:
         self.geometry = g
         self.r_arc_ft = np.asarray(mass.r_arc_ft, dtype=float)
         self.inertia = mass.inertia_slugft2
-        self.mass_matrix_inertial = inertial_mass_matrix(np.asarray(mass.mass_slug), self.inertia)
         self.sensors_bs_bl_wl_in = np.asarray(sensors_bs_bl_wl_in, dtype=float).reshape(-1, 3)
         self.sensor_offsets_ft = sensor_offsets_ft(self.sensors_bs_bl_wl_in, mass.cg_bs_bl_wl_in)
         self.engines = vehicle.engines
-        n_eng = self.engines.count if self.engines else 0
+        self._propellant = np.asarray(self.engines.propellant_states if self.engines else (), dtype=int) + S.N_RIGID
+        if bool(len(self._propellant)) != (vehicle.dry_mass_set is not None):
+            raise ValueError(f"{vehicle.source}: a vehicle whose engines carry propellant states needs a dry_mass_set "
+                             "in its mass data, and a dry_mass_set needs engines that carry propellant")
+        self.mass_model = MassModel(mass, vehicle.mass_sets, vehicle.dry_mass_set, g, self.earth.g0_fps2)
         self.state_names = S.RIGID_NAMES + (self.engines.state_names if self.engines else ())
         self.state_units = S.RIGID_UNITS + (self.engines.state_units if self.engines else ())
-        self.input_names = g.surface_names + tuple(f"PLA{i + 1}" for i in range(n_eng))
-        self.input_units = ("deg",) * len(self.input_names)
+        eng_inputs = self.engines.input_names if self.engines else ()
+        self.input_names = g.surface_names + eng_inputs
+        self.input_units = ("deg",) * len(g.surface_names) + (self.engines.input_units if self.engines else ())
         self.n_surfaces = len(g.surface_names)
-        limits = [(s.min_deg, s.max_deg) for s in g.surfaces]
-        if self.engines:
-            limits += [(self.engines.pla_min_deg, self.engines.pla_max_deg)] * n_eng
-        self.input_min, self.input_max = (np.array(v, dtype=float).reshape(-1) for v in zip(*limits)) if limits \
-            else (np.zeros(0), np.zeros(0))
+        self.input_min = np.concatenate([[s.min_deg for s in g.surfaces], self.engines.input_min if self.engines else []])
+        self.input_max = np.concatenate([[s.max_deg for s in g.surfaces], self.engines.input_max if self.engines else []])
 
     @property
     def n_states(self) -> int:
@@ -105,6 +114,13 @@ class AircraftModel:
         except ValueError:
             raise KeyError(f"unknown input {name!r}; inputs are {self.input_names}") from None
 
+    def engine_steady_states(self, engine_inputs) -> np.ndarray:
+        """Engine states (n, k) in equilibrium at the engine inputs (n, m), carrying the run's initial propellant."""
+        states = np.array(self.engines.steady_states(np.atleast_2d(engine_inputs)), dtype=float)
+        if len(self._propellant):
+            states[:, self._propellant - S.N_RIGID] = self.mass_model.initial_propellant_slug / len(self._propellant)
+        return states
+
     def table_out_of_range_counts(self) -> dict:
         """Table lookups that fell outside their grids (and were clamped), per component table group."""
         counts = {}
@@ -124,7 +140,9 @@ class AircraftModel:
         """
         x = np.atleast_2d(np.asarray(x, dtype=float))
         u = np.atleast_2d(np.asarray(u, dtype=float))
-        earth, geo, mass = self.earth, self.geometry, self.mass
+        earth, geo = self.earth, self.geometry
+        ms = self.mass_model.at(x[:, self._propellant].sum(axis=-1))
+        r_arc = ms.r_arc_ft
         vel, rates = x[:, S.VEL], x[:, S.RATES]
         h, lat = x[:, S.H], x[:, S.LAT]
         phi, theta, psi = x[:, S.PHI], x[:, S.THETA], x[:, S.PSI]
@@ -138,7 +156,7 @@ class AircraftModel:
             airmass_ned[:, 1] += omega * (earth.radius_ft + h) * np.cos(lat)
         airmass_local_body = to_body(tbv, airmass_ned)
         airmass_body = airmass_local_body if gust_body_fps is None else airmass_local_body + gust_body_fps
-        air = air_data_at_arc(vel, rates, airmass_body, self.r_arc_ft, atm.speed_of_sound_fps, atm.density_slugft3)
+        air = air_data_at_arc(vel, rates, airmass_body, r_arc, atm.speed_of_sound_fps, atm.density_slugft3)
 
         # Kinematics (2.30)-(2.35) depend on the state only; needed below for the air-relative acceleration.
         v_ned = ned_velocity(tbv, vel)                                                     # (2.30)
@@ -153,34 +171,34 @@ class AircraftModel:
             east_dot = omega * (h_dot * np.cos(lat) - (earth.radius_ft + h) * np.sin(lat) * lat_dot)
             vdot_air_correction = vdot_air_correction - tbv[:, :, 1] * east_dot[:, None]
 
-        # Aerodynamics (3.8)-(3.13) and the apparent mass (3.31).
-        surfaces = u[:, :self.n_surfaces]
-        aero_in = AeroInputs(air.mach_arc, air.alpha_arc_rad, air.beta_arc_rad, air.vt_arc_fps, air.qbar_psf, h,
-                             rates[:, 0], rates[:, 1], rates[:, 2], surfaces, np.full(h.shape, mass.weight_lbf))
-        coeffs = self.vehicle.aero.coefficients(aero_in, self.options.rigid)
-        f_aero = steady_forces_cg(coeffs, air, geo.s_ft2, geo.b_ft, geo.cbar_ft, self.r_arc_ft)
-        m_apparent = apparent_mass_matrix(coeffs, air, geo.s_ft2, geo.b_ft, geo.cbar_ft, self.r_arc_ft)
-        m_total = self.mass_matrix_inertial + m_apparent                                   # (2.28)
-
         # Propulsion (chapter 4), about the ARC, then at the CG like (3.12).
         xdot = np.empty_like(x)
-        f_prop = np.zeros_like(f_aero)
+        f_prop = np.zeros((x.shape[0], 6))
         thrust = np.zeros((x.shape[0], 0))
         if self.engines:
             eng_states = x[:, S.N_RIGID:]
             thrust = self.engines.thrust_lbf(eng_states, h, air.mach_arc, self.options.tlimit)
-            fm = self.engines.forces_arc(thrust)
+            fm = self.engines.forces_arc(thrust, eng_states)
             f_prop[:, :3] = fm[:, :3]
-            f_prop[:, 3:] = fm[:, 3:] + cross(self.r_arc_ft, fm[:, :3])
+            f_prop[:, 3:] = fm[:, 3:] + cross(r_arc, fm[:, :3])
             xdot[:, S.N_RIGID:] = self.engines.state_derivatives(eng_states, u[:, self.n_surfaces:])
+
+        # Aerodynamics (3.8)-(3.13) and the apparent mass (3.31).
+        surfaces = u[:, :self.n_surfaces]
+        aero_in = AeroInputs(air.mach_arc, air.alpha_arc_rad, air.beta_arc_rad, air.vt_arc_fps, air.qbar_psf, h,
+                             rates[:, 0], rates[:, 1], rates[:, 2], surfaces, ms.weight_lbf, thrust.sum(axis=-1))
+        coeffs = self.vehicle.aero.coefficients(aero_in, self.options.rigid)
+        f_aero = steady_forces_cg(coeffs, air, geo.s_ft2, geo.b_ft, geo.cbar_ft, r_arc)
+        m_apparent = apparent_mass_matrix(coeffs, air, geo.s_ft2, geo.b_ft, geo.cbar_ft, r_arc)
+        m_total = inertial_mass_matrix(ms.mass_slug, ms.inertia_slugft2) + m_apparent     # (2.28)
 
         # Gravity (2.5)-(2.6) and inertial forces (2.26).
         g = earth.gravity_fps2(h)
         f_grav = np.zeros_like(f_aero)
-        mass_slug = np.full(h.shape, mass.mass_slug)
+        mass_slug = ms.mass_slug
         f_grav[:, :3] = gravity_force_body(mass_slug, g, phi, theta)
         earth_body = earth_rate_body(tbv, lat, omega) if omega else None
-        f_inertial = inertial_forces(vel, rates, mass_slug, self.inertia,
+        f_inertial = inertial_forces(vel, rates, mass_slug, ms.inertia_slugft2,
                                      earth_body if self.options.translational_form == "report" else None)
 
         rhs = f_inertial + f_prop + f_grav + f_aero
@@ -213,6 +231,9 @@ class AircraftModel:
             "nx_g": n_cg[:, 0], "ny_g": n_cg[:, 1], "nz_g": n_cg[:, 2],
             "density_slugft3": atm.density_slugft3, "speed_of_sound_fps": atm.speed_of_sound_fps,
             "pressure_psf": atm.pressure_psf, "temperature_R": atm.temperature_R, "gravity_fps2": g,
+            "mass_slug": ms.mass_slug, "weight_lbf": ms.weight_lbf, "xcg_bs_in": ms.cg_bs_bl_wl_in[:, 0],
+            "xcg_pmac": ms.xcg_pmac, "ixx_slugft2": ms.inertia_slugft2[:, 0, 0],
+            "iyy_slugft2": ms.inertia_slugft2[:, 1, 1], "izz_slugft2": ms.inertia_slugft2[:, 2, 2],
             "CD": coeffs.CD, "CY": coeffs.CY, "CL": coeffs.CL, "Cl": coeffs.Cl, "Cm": coeffs.Cm, "Cn": coeffs.Cn,
         }
         for i, name in enumerate(("fx_aero_lbf", "fy_aero_lbf", "fz_aero_lbf", "mx_aero_ftlbf", "my_aero_ftlbf", "mz_aero_ftlbf")):
@@ -224,7 +245,8 @@ class AircraftModel:
             out[f"thrust{k + 1}_lbf"] = thrust[:, k]
             out[f"pla{k + 1}_filtered_deg"] = plaf[:, k]
         if len(self.sensor_offsets_ft):
-            ns = sensor_load_factors(n_cg, rates, vdot[:, 3:], g, self.sensor_offsets_ft)
+            offsets = sensor_offsets_ft(self.sensors_bs_bl_wl_in, ms.cg_bs_bl_wl_in)
+            ns = sensor_load_factors(n_cg, rates, vdot[:, 3:], g, offsets)
             for k in range(ns.shape[1]):
                 for j, axis in enumerate("xyz"):
                     out[f"n{axis}_s{k + 1}_g"] = ns[:, k, j]

@@ -28,12 +28,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from .config_io import check_keys, load_yaml, number, require
-from .frames import cross
+from .engine import PlaEngines
 from .tables import DataFileError
 
 
 @dataclass
-class ThrottleEngines:
+class ThrottleEngines(PlaEngines):
     names: tuple
     positions_arc_ft: np.ndarray     # (k, 3) thrust point relative to the ARC, body axes (x fwd, y right, z down)
     thrust_axes: np.ndarray          # (k, 3) unit thrust direction, body axes
@@ -71,12 +71,6 @@ class ThrottleEngines:
     def thrust_lbf(self, states, h_ft, mach, tlimit: bool = True) -> np.ndarray:
         """Thrust of each engine (n, k) (lbf): IFENGN's THRUST(I) = 24000 THR."""
         return self._limit(np.asarray(states)) * self.thrust_per_percent_lbf
-
-    def forces_arc(self, thrust_lbf) -> np.ndarray:
-        """Thrust forces and moments about the ARC, body axes (n, 6) (TP-2835 appendix B torque r x F)."""
-        f_each = thrust_lbf[..., None] * self.thrust_axes
-        m_each = cross(self.positions_arc_ft, f_each)
-        return np.concatenate([f_each.sum(axis=-2), m_each.sum(axis=-2)], axis=-1)
 
     @classmethod
     def from_dict(cls, data: dict, arc_bs_bl_wl_in, src: str) -> "ThrottleEngines":

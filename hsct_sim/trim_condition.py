@@ -99,7 +99,7 @@ def build(model, cond: dict, n: int, params, gear_matrix, u_reference, velocity_
         x[:, S.RATES] = rel + frame
     u = np.asarray(u_reference, dtype=float)[None, :] + np.asarray(params, dtype=float) @ gear_matrix.T
     if model.engines:
-        x[:, S.N_RIGID:] = model.engines.steady_states(u[:, model.n_surfaces:])
+        x[:, S.N_RIGID:] = model.engine_steady_states(u[:, model.n_surfaces:])
     return x, u
 
 

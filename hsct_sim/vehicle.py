@@ -15,6 +15,14 @@ either a path (relative to the vehicle file) or an inline mapping::
 An aerodynamic component is anything with ``surface_names`` and
 ``coefficients(AeroInputs, rigid) -> AeroCoefficients``; :data:`AERO_MODELS`
 maps the ``model`` key to the code that reads it.
+
+An engine component (:data:`ENGINE_MODELS`) has ``count`` engines, its states
+(``state_names``, ``state_units``), its inputs (``input_names``,
+``input_units``, ``input_min``, ``input_max``), ``steady_states(inputs)``,
+``state_derivatives(states, inputs)``, ``thrust_lbf(states, h_ft, mach,
+tlimit)``, ``forces_arc(thrust_lbf, states)``, ``filtered_pla_deg(states)``
+and ``propellant_states``: the indices of the states that hold propellant on
+board (slug), empty for engines whose fuel the mass model ignores.
 """
 from __future__ import annotations
 
@@ -77,6 +85,7 @@ class Vehicle:
     source: Path
     files: list = field(default_factory=list)
     gearing_file: Path | None = None     # optional trim-parameter gearing (hsct_sim.gearing)
+    dry_mass_set: str | None = None      # the mass set without propellant: mass follows the engines' propellant
 
     @property
     def surface_names(self) -> tuple:
@@ -129,7 +138,7 @@ def load_vehicle(name_or_path) -> Vehicle:
         files.append(eng_path)
         engines = Engines.from_file(eng_path, geometry.arc_bs_bl_wl_in)
     mass_data, mass_src = _section(data, "mass", src, base, files)
-    mass_sets = parse_mass_sets(mass_data, mass_src)
+    mass_sets, dry_mass_set = parse_mass_sets(mass_data, mass_src, geometry)
     earth_data, earth_src = _section(data, "earth", src, base, files)
     earth = Earth.from_dict(earth_data, earth_src)
     gearing_file = None
@@ -137,4 +146,4 @@ def load_vehicle(name_or_path) -> Vehicle:
         gearing_file = base / str(data["gearing"])
         files.append(gearing_file)
     return Vehicle(str(data.get("name", path.stem)), str(data.get("description", "")), geometry, aero, engines,
-                   mass_sets, earth, path, files, gearing_file)
+                   mass_sets, earth, path, files, gearing_file, dry_mass_set)

@@ -113,7 +113,8 @@ def test_batch_equals_single_and_keeps_shape(data):
         batch = data.aero.coefficients(inp, rigid)
         for i in (0, 17, 63):
             one = data.aero.coefficients(AeroInputs(**{k: np.atleast_1d(getattr(inp, k)[i]) if k != "surfaces_deg"
-                                                       else inp.surfaces_deg[i:i + 1] for k in inp.__dataclass_fields__}), rigid)
+                                                       else inp.surfaces_deg[i:i + 1] for k in inp.__dataclass_fields__
+                                                if getattr(inp, k) is not None}), rigid)
             for f in ("CL", "CD", "Cm", "CY", "Cl", "Cn", "Cm_adot", "Cn_bdot"):
                 assert getattr(batch, f).shape == (n,)
                 assert getattr(batch, f)[i] == pytest.approx(getattr(one, f)[0], rel=1e-12, abs=1e-14)
