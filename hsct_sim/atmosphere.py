@@ -31,10 +31,8 @@ from typing import NamedTuple
 
 import numpy as np
 
-# Exact unit definitions (international foot and pound).
-_FT_M = 0.3048
-_LBF_N = 4.4482216152605
-_SLUG_KG = _LBF_N / _FT_M  # 1 slug accelerates at 1 ft/s^2 under 1 lbf
+from .units import FT_M as _FT_M, LBF_N as _LBF_N, SLUG_KG as _SLUG_KG
+
 _PA_PER_PSF = _LBF_N / _FT_M**2
 _KGM3_PER_SLUGFT3 = _SLUG_KG / _FT_M**3
 _KGMS_PER_SLUGFTS = _SLUG_KG / _FT_M

@@ -16,6 +16,7 @@ from pathlib import Path
 import yaml
 
 from .tables import DataFileError
+from .units import G0_MPS2, KEY_SUFFIX_SI, LBF_N, to_si
 
 
 def config_dir() -> Path:
@@ -65,29 +66,15 @@ def load_yaml(path) -> dict:
     return data
 
 
-# English unit suffix -> (SI suffix, SI value -> English value).  Exact definitions:
-# 1 ft = 0.3048 m, 1 in = 0.0254 m, 1 lbf = 4.4482216152605 N, 1 slug = 1 lbf s^2/ft.
-_FT_M = 0.3048
-_LBF_N = 4.4482216152605
-_SLUG_KG = _LBF_N / _FT_M
-G0_MPS2 = 9.80665           # standard gravity: a mass in kg given for a sea-level weight
-SI_ALTERNATIVES = {
-    "ft": ("m", 1.0 / _FT_M), "in": ("m", 1.0 / 0.0254), "ft2": ("m2", 1.0 / _FT_M ** 2),
-    "fps": ("mps", 1.0 / _FT_M), "fps2": ("mps2", 1.0 / _FT_M), "lbf": ("N", 1.0 / _LBF_N),
-    "slug": ("kg", 1.0 / _SLUG_KG), "slugft2": ("kgm2", 1.0 / (_SLUG_KG * _FT_M ** 2)),
-    "psf": ("Pa", _FT_M ** 2 / _LBF_N), "slugft3": ("kgm3", _FT_M ** 3 / _SLUG_KG),
-}
-
-
 def si_alternatives(key: str) -> list:
     """The SI spellings of an English-unit key, each with its factor to the English unit."""
     stem, _, suffix = key.rpartition("_")
-    if not stem or suffix not in SI_ALTERNATIVES:
+    if not stem or suffix not in KEY_SUFFIX_SI:
         return []
-    si_suffix, factor = SI_ALTERNATIVES[suffix]
-    out = [(f"{stem}_{si_suffix}", factor)]
+    factor = 1.0 / to_si(suffix)[1]
+    out = [(f"{stem}_{si}", factor) for si in KEY_SUFFIX_SI[suffix]]
     if key == "weight_lbf":
-        out.append(("mass_kg", G0_MPS2 / _LBF_N))
+        out.append(("mass_kg", G0_MPS2 / LBF_N))
     return out
 
 

@@ -38,6 +38,7 @@ import numpy as np
 from . import preferred as P
 from . import state as S
 from .accelerometers import cg_load_factors, sensor_load_factors
+from .units import si_name, to_si
 
 FORCE_NAMES = ("X_lbf", "Y_lbf", "Z_lbf", "L_ftlbf", "M_ftlbf", "N_ftlbf")
 FORCE_UNITS = ("lbf", "lbf", "lbf", "ft-lbf", "ft-lbf", "ft-lbf")
@@ -104,6 +105,23 @@ class LinearModel:
         ev = None if dv is None else self.G @ dv
         return replace(self, A=a, B=b, C=self.C + self.G @ a, D=self.D + self.G @ b, formulation="standard",
                        E=None, G=self.G, D_interaction=dv, E_interaction=ev)
+
+    def to_si(self) -> "LinearModel":
+        """The same model in SI units (m, kg, N, Pa; angles unchanged): x_si = T_x x, A_si = T_x A T_x^-1, ...
+
+        For vehicles from SI sources (the rocket); output names get SI suffixes (``vt_fps`` -> ``vt_mps``).
+        """
+        s = self.to_standard()
+        sx, su, sy = ([to_si(unit) for unit in units] for units in (s.state_units, s.input_units, s.output_units))
+        tx, tu, ty = (np.array([f for _, f in v]) for v in (sx, su, sy))
+        scale = lambda m, rows, cols: None if m is None else m * rows[:, None] / cols[None, :]   # noqa: E731
+        tf = np.array([to_si(unit)[1] for unit in s.force_units])
+        return replace(s, A=scale(s.A, tx, tx), B=scale(s.B, tx, tu), C=scale(s.C, ty, tx), D=scale(s.D, ty, tu),
+                       G=scale(s.G, ty, tx), D_interaction=scale(s.D_interaction, tx, tf), E_interaction=scale(s.E_interaction, ty, tf),
+                       state_units=tuple(u for u, _ in sx), input_units=tuple(u for u, _ in su),
+                       output_units=tuple(u for u, _ in sy), output_names=tuple(si_name(n) for n in s.output_names),
+                       force_names=tuple(si_name(n) for n in s.force_names), force_units=tuple(to_si(u)[0] for u in s.force_units),
+                       x0=s.x0 * tx, u0=s.u0 * tu, y0=s.y0 * ty, meta={**s.meta, "units": "SI"})
 
     def to_scipy(self):
         from scipy.signal import StateSpace

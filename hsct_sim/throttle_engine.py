@@ -27,7 +27,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .config_io import check_keys, load_yaml, number, require
+from .config_io import check_keys, number, require
 from .engine import PlaEngines
 from .tables import DataFileError
 
@@ -106,13 +106,3 @@ class ThrottleEngines(PlaEngines):
         if lo > hi:
             raise DataFileError(src, "engines.throttle_min_percent", f"min {lo} exceeds max {hi}")
         return cls(tuple(names), np.array(pos), np.array(axes), np.array(gains), lag, lo, hi, src)
-
-
-def load_throttle_engines(spec: dict, geometry, src: str, base, files: list) -> ThrottleEngines:
-    """ENGINE_MODELS loader: ``engines: {model: throttle, file: ...}`` or the data inline."""
-    data, where = dict(spec), src
-    if "file" in spec:
-        path = base / str(spec["file"])
-        files.append(path)
-        data, where = {**load_yaml(path), "model": spec.get("model")}, str(path)
-    return ThrottleEngines.from_dict(data, geometry.arc_bs_bl_wl_in, where)

@@ -60,17 +60,42 @@ def _linear_derivatives(spec: dict, geometry: Geometry, src: str, base: Path, fi
     return load_linear_derivatives(spec, geometry, src, base, files)
 
 
-AERO_MODELS = {"refh_tabular": _refh_tabular, "linear": _linear, "linear_derivatives": _linear_derivatives}
+def _rocket_tabular(spec: dict, geometry: Geometry, src: str, base: Path, files: list):
+    from .rocket_aero import RocketAero
+    check_keys(spec, {"model", "file"}, src, "aero")
+    path = base / str(require(spec, "file", src, "aero"))
+    files.append(path)
+    return RocketAero.from_file(path, geometry)
+
+
+AERO_MODELS = {"refh_tabular": _refh_tabular, "linear": _linear, "linear_derivatives": _linear_derivatives,
+               "rocket_tabular": _rocket_tabular}
+
+
+def _component_data(spec: dict, src: str, base: Path, files: list) -> tuple:
+    """A component's data: in ``file`` (relative to the vehicle file) or inline; (mapping, source name)."""
+    if "file" not in spec:
+        return dict(spec), src
+    path = base / str(spec["file"])
+    files.append(path)
+    return {**load_yaml(path), "model": spec.get("model")}, str(path)
 
 
 def _throttle_engines(spec: dict, geometry: Geometry, src: str, base: Path, files: list):
-    from .throttle_engine import load_throttle_engines
-    return load_throttle_engines(spec, geometry, src, base, files)
+    from .throttle_engine import ThrottleEngines
+    data, where = _component_data(spec, src, base, files)
+    return ThrottleEngines.from_dict(data, geometry.arc_bs_bl_wl_in, where)
+
+
+def _rocket_motor(spec: dict, geometry: Geometry, src: str, base: Path, files: list):
+    from .rocket_motor import RocketMotor
+    data, where = _component_data(spec, src, base, files)
+    return RocketMotor.from_dict(data, geometry.arc_bs_bl_wl_in, where)
 
 
 # ``engines: {model: <name>, ...}`` selects an engine component other than the core's
 # (a path, the usual form, is the core's Engines data file).
-ENGINE_MODELS = {"throttle": _throttle_engines}
+ENGINE_MODELS = {"throttle": _throttle_engines, "rocket": _rocket_motor}
 
 
 @dataclass
