@@ -21,11 +21,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .config_io import check_keys, config_file, load_yaml, require
+from .config_io import check_keys, config_file, english_keys, load_yaml, require
 from .mass import mass_properties
 from .model import AircraftModel, ModelOptions
 from .tables import DataFileError
 from .trim import TrimRequest
+from .trim_options import TARGET_KEYS
 from .vehicle import load_vehicle
 
 _TOP = {"name", "description", "provenance", "scenario", "vehicle", "mass", "flags", "sensors", "trim", "linmod"}
@@ -77,7 +78,9 @@ def trim_request(spec: dict, model, u_base, src="") -> tuple:
         varied = {"DSTAB", "DELEV"} | {n for n in model.input_names if n.startswith("PLA")}   # X of eq. (9.3)
         fixed = {**{k: v for k, v in surfaces.items() if k not in varied}, **fixed}
     limits = {k: tuple(float(x) for x in v) for k, v in (spec.get("limits") or {}).items()}
-    req = TrimRequest(option, dict(require(spec, "targets", src, "trim")), fixed, limits, spec.get("gearing"),
+    targets = dict(require(spec, "targets", src, "trim"))
+    check_keys(targets, TARGET_KEYS, src, "trim.targets")
+    req = TrimRequest(option, english_keys(targets, TARGET_KEYS, src, "trim.targets"), fixed, limits, spec.get("gearing"),
                       spec.get("tolerance"), int(spec.get("max_iterations", 100)))
     return req, u
 

@@ -104,6 +104,19 @@ def require_mapping(data: dict, key: str, source: str, where: str = "", what: st
     return value
 
 
+def english_keys(data: dict, keys, source: str, where: str = "") -> dict:
+    """A copy of ``data`` with every SI spelling of one of ``keys`` converted to that key (e.g. ``h_m`` -> ``h_ft``)."""
+    out = dict(data)
+    for key in keys:
+        if not has_number(data, key):
+            continue
+        value = number(data, key, source, where)
+        for alt, _ in si_alternatives(key):
+            out.pop(alt, None)
+        out[key] = value
+    return out
+
+
 def has_number(data: dict, key: str) -> bool:
     """Whether ``key`` or one of its SI spellings is present."""
     return any(k in data for k in [key] + [alt for alt, _ in si_alternatives(key)])

@@ -61,7 +61,12 @@ def modes(lm) -> list:
     """The modes of a :class:`hsct_sim.linearize.LinearModel` (standard or generalized), one per root or pair."""
     s = lm.to_standard()
     lam, v = np.linalg.eig(s.A)
-    w = np.linalg.inv(v)              # rows: left eigenvectors with w_i v_i = 1
+    # Rows: left eigenvectors with w_i v_i = 1.  Repeated neutral roots (heading, position and the rocket's
+    # propellant on a flat Earth) can be defective, v singular; the pseudo-inverse still names them.
+    try:
+        w = np.linalg.inv(v)
+    except np.linalg.LinAlgError:
+        w = np.linalg.pinv(v)
     part = np.abs(v * w.T)            # p_ki = |v_ki w_ik|
     groups = [_group_of(n) for n in s.state_names]
     out, seen = [], np.zeros(len(lam), dtype=bool)

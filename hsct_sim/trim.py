@@ -79,6 +79,7 @@ class TrimResult:
     residual_units: dict = field(default_factory=dict)
     tolerances: dict = field(default_factory=dict)
     evaluations: int = 0
+    input_units: tuple = ()
 
     def summary(self) -> str:
         o = self.outputs
@@ -92,8 +93,9 @@ class TrimResult:
                      f"psi {np.degrees(self.x[S.PSI]):.5f} deg  nz {o.get('nz_g', np.nan):.5f} g  "
                      f"n_load {o.get('n_load_g', np.nan):.5f} g  turn rate {o.get('turn_rate_dps', np.nan):.5f} deg/s")
         lines.append("  trim parameters: " + ", ".join(f"{k} = {v:.6g}" for k, v in self.trim_parameters.items()))
-        nonzero = [f"{n} = {v:.6g}" for n, v in zip(self.input_names, self.u) if v != 0.0]
-        lines.append("  inputs (deg): " + (", ".join(nonzero) if nonzero else "all zero"))
+        units = self.input_units or ("deg",) * len(self.input_names)
+        nonzero = [f"{n} = {v:.6g} {un}" for n, v, un in zip(self.input_names, self.u, units) if v != 0.0]
+        lines.append("  inputs: " + (", ".join(nonzero) if nonzero else "all zero"))
         lines.append("  state: " + ", ".join(f"{n} = {v:.8g}" for n, v in zip(self.state_names, self.x)))
         lines.append("  residuals: " + ", ".join(f"{k} = {v:.3e} {self.residual_units.get(k, '')}"
                                                  for k, v in self.residuals.items()))
@@ -347,4 +349,4 @@ def trim(model: AircraftModel, request: TrimRequest, x_guess=None, u_guess=None)
                       residuals, outcome.iterations if outcome else 0, at_limits, ineffective, message,
                       trim_parameters, outputs, prob.option, prob.suboption,
                       {c: CONSTRAINTS[c][0] for c in cnames}, {c: float(t) for c, t in zip(cnames, tol)},
-                      outcome.evaluations if outcome else 1)
+                      outcome.evaluations if outcome else 1, tuple(model.input_units))

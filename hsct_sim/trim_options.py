@@ -72,7 +72,8 @@ class Problem:
     failure: str = ""                                       # set when the request is impossible as posed
 
 
-def _speed(t: dict, h: float):
+def target_speed_fps(t: dict, h: float):
+    """The true airspeed a request's targets give (mach or vt_fps at altitude h ft), or None."""
     if "mach" in t and "vt_fps" in t:
         raise ValueError("give either mach or vt_fps, not both")
     if "mach" in t:
@@ -133,7 +134,7 @@ def setup(option: str, targets: dict, cond0: dict, gearing_names, param0: dict) 
             base[f"{key}_rad"] = np.radians(float(t[f"{key}_deg"]))
     for key in ("phi_dot_rps", "theta_dot_rps", "psi_dot_rps"):
         base.setdefault(key, 0.0)
-    vt = _speed(t, h)
+    vt = target_speed_fps(t, h)
     if vt is not None:
         base["vt_fps"] = vt
     gearing_names = tuple(gearing_names)
