@@ -16,6 +16,11 @@ coupling blocks (the other plane's states and controls in this plane's
 equations) vanish, as they do in symmetric flight.  :func:`coupling` measures
 them and what dropping them does to the eigenvalues.
 
+The paper's thrust acts at once; the motor's thrust-command lag (and any
+gimbal lag) is therefore residualised out, quasi-steadily, so ``tau`` enters
+(33) directly with the static gain of the motor.  The propellant state stays
+in the full model (an integrator: the mass burns).
+
 Inputs are the gearing's trim parameters (deg or %), as the paper's controls:
 ``longitudinal`` -> ``eta``, ``thrust`` -> ``tau``, ``lateral`` -> ``xi``,
 ``directional`` -> ``zeta``.
@@ -75,6 +80,9 @@ def paper_models(model, x0, u0, gearing=None) -> PaperModels:
         raise ValueError(f"the vehicle's gearing lacks trim parameters {missing}")
     x0, u0 = np.asarray(x0, dtype=float), np.asarray(u0, dtype=float)
     lm = linearize(model, x0, u0, outputs=())
+    if model.engines:
+        lags = [n for i, n in enumerate(model.engines.state_names) if i not in model.engines.propellant_states]
+        lm = lm.residualized(lags)
     g = gearing.matrix(model.input_names)
     names = tuple(CONTROLS[p] for p in gearing.names())
     u_ref = gearing.reference(np.zeros(model.n_inputs), model.input_names)

@@ -101,7 +101,9 @@ def jacobian_trim(model, vt_fps: float, h_ft: float, gamma_deg: float = 0.0, tra
     targets["beta"] = np.radians(beta_deg)
     if alpha_deg is not None:
         targets["alpha"] = np.radians(alpha_deg)
-    c = {"longitudinal": 0.0, "lateral": 0.0, "directional": 0.0, "thrust": 50.0, "theta_rad": flight["gamma_rad"],
+    # Wings level, theta = alpha + gamma: with an alpha target the first iterate already meets it.
+    theta0 = flight["gamma_rad"] + (targets["alpha"] if alpha_deg is not None else 0.0)
+    c = {"longitudinal": 0.0, "lateral": 0.0, "directional": 0.0, "thrust": 50.0, "theta_rad": theta0,
          "phi_rad": 0.0, "psi_rad": flight["track_rad"], "vt_fps": flight["vt_fps"]}
     c.update(guess or {})
     names = list(c)

@@ -175,23 +175,6 @@ def run_trim(model, deck: LinearDeck, case: DeckCase, interface):
     return trim(model, request, x_guess=x_guess, u_guess=u_guess), sub
 
 
-def _residualise(a, b, c, d, extra_rows, keep, drop):
-    """Quasi-steady elimination of the ``drop`` states: x_d' = 0 solved for x_d and substituted."""
-    if not drop:
-        return a[np.ix_(keep, keep)], b[keep], c[:, keep], d, [m[keep] if m is not None else None for m in extra_rows]
-    add = np.linalg.solve(a[np.ix_(drop, drop)], np.concatenate([a[np.ix_(drop, keep)], b[drop]], axis=1))
-    nk = len(keep)
-    a_r = a[np.ix_(keep, keep)] - a[np.ix_(keep, drop)] @ add[:, :nk]
-    b_r = b[keep] - a[np.ix_(keep, drop)] @ add[:, nk:]
-    c_r = c[:, keep] - c[:, drop] @ add[:, :nk]
-    d_r = d - c[:, drop] @ add[:, nk:]
-    out_extra = []
-    for m in extra_rows:
-        out_extra.append(None if m is None else m[keep] - a[np.ix_(keep, drop)] @ np.linalg.solve(
-            a[np.ix_(drop, drop)], m[drop]))
-    return a_r, b_r, c_r, d_r, out_extra
-
-
 def linear_matrices(model, deck: LinearDeck, x0, u0, interface):
     """LINEAR's matrices for the deck's states, controls, observations and formulations.
 
@@ -200,7 +183,7 @@ def linear_matrices(model, deck: LinearDeck, x0, u0, interface):
     Cx' = A'x + B'u + D'v, y = H'x + Gx' + F'u + E'v (TP-2835 "Linear Models"),
     v the incremental body-axis forces and moments [DX DY DZ DL DM DN] at the CG.
     """
-    from .linearize import linearize
+    from .linearize import linearize, residualise
     obs = [o.name for o in deck.observations]
     params = {o.name: o.params for o in deck.observations if o.params}
     for name in obs:
@@ -218,7 +201,7 @@ def linear_matrices(model, deck: LinearDeck, x0, u0, interface):
     drop = [i for i in range(len(names)) if i not in keep]
     dc_cols = np.stack([interface.input_direction(c.location, model.input_names) for c in deck.controls], axis=1) \
         if deck.controls else np.zeros((model.n_inputs, 0))
-    a, b, c, d, (dv,) = _residualise(lm.A, lm.B @ dc_cols, lm.C, lm.D @ dc_cols, [lm.D_interaction], keep, drop)
+    a, b, c, d, (dv,) = residualise(lm.A, lm.B @ dc_cols, lm.C, lm.D @ dc_cols, [lm.D_interaction], keep, drop)
     # G = dy/dx_dot (body axes -> preferred, x_dot_pref = T x_dot); engine derivatives vanish quasi-steadily.
     tx = P.transformation(model, x0, [lm.meta["steps"][n] for n in model.state_names])
     g = (xdot_gradient(model, x0, u0, obs, params) @ np.linalg.inv(tx))[:, keep] if obs else np.zeros((0, len(keep)))

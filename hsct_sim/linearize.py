@@ -68,6 +68,24 @@ def default_step(value: float, unit: str) -> float:
     return max(1e-5 * abs(float(value)), floor)
 
 
+def residualise(a, b, c, d, extra_rows, keep, drop):
+    """Quasi-steady elimination of the ``drop`` states: x_d' = 0 solved for x_d and substituted."""
+    if not drop:
+        return a[np.ix_(keep, keep)], b[keep], c[:, keep], d, [m[keep] if m is not None else None for m in extra_rows]
+    add = np.linalg.solve(a[np.ix_(drop, drop)], np.concatenate([a[np.ix_(drop, keep)], b[drop]], axis=1))
+    nk = len(keep)
+    a_r = a[np.ix_(keep, keep)] - a[np.ix_(keep, drop)] @ add[:, :nk]
+    b_r = b[keep] - a[np.ix_(keep, drop)] @ add[:, nk:]
+    c_r = c[:, keep] - c[:, drop] @ add[:, :nk]
+    d_r = d - c[:, drop] @ add[:, nk:]
+    out_extra = []
+    for m in extra_rows:
+        out_extra.append(None if m is None else m[keep] - a[np.ix_(keep, drop)] @ np.linalg.solve(
+            a[np.ix_(drop, drop)], m[drop]))
+    return a_r, b_r, c_r, d_r, out_extra
+
+
+
 @dataclass
 class LinearModel:
     """x' = A x + B u, y = C x + D u (or LINEAR's generalized form, see module docstring) with names and units."""
@@ -105,6 +123,20 @@ class LinearModel:
         ev = None if dv is None else self.G @ dv
         return replace(self, A=a, B=b, C=self.C + self.G @ a, D=self.D + self.G @ b, formulation="standard",
                        E=None, G=self.G, D_interaction=dv, E_interaction=ev)
+
+    def residualized(self, states) -> "LinearModel":
+        """The model with the named (fast) states eliminated quasi-steadily, x_d' = 0 (standard form)."""
+        s = self.to_standard()
+        drop = _indices(s.state_names, states, "state")
+        keep = [i for i in range(len(s.state_names)) if i not in drop]
+        a, b, c, d, (dv,) = residualise(s.A, s.B, s.C, s.D, [s.D_interaction], keep, drop)
+        ev = s.E_interaction if dv is None else (None if s.E_interaction is None else
+                                                 s.E_interaction - s.C[:, drop] @ np.linalg.solve(
+                                                     s.A[np.ix_(drop, drop)], s.D_interaction[drop]))
+        pick = lambda seq: tuple(seq[i] for i in keep)   # noqa: E731
+        return replace(s, A=a, B=b, C=c, D=d, D_interaction=dv, E_interaction=ev, G=None if s.G is None else s.G[:, keep],
+                       state_names=pick(s.state_names), state_units=pick(s.state_units), x0=s.x0[keep],
+                       meta={**s.meta, "residualized": tuple(s.state_names[i] for i in drop)})
 
     def to_si(self) -> "LinearModel":
         """The same model in SI units (m, kg, N, Pa; angles unchanged): x_si = T_x x, A_si = T_x A T_x^-1, ...

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from hsct_sim.aero_coefficients import AeroInputs
-from hsct_sim.linear_case import _residualise
+from hsct_sim.linearize import residualise
 from hsct_sim.linearize import linearize
 from hsct_sim.mass import mass_properties
 from hsct_sim.model import AircraftModel
@@ -111,7 +111,7 @@ def test_residualised_throttle_is_the_algebraic_engine(model):
     drop = [lm.state_names.index("thr1"), lm.state_names.index("thr2")]
     col = np.zeros((lm.B.shape[1], 1))
     col[[model.input_index("PLA1"), model.input_index("PLA2")]] = 100.0      # per unit THR
-    a, b, _, _, _ = _residualise(lm.A, lm.B @ col, lm.C, lm.D @ col, [], keep, drop)
+    a, b, _, _, _ = residualise(lm.A, lm.B @ col, lm.C, lm.D @ col, [], keep, drop)
     alpha = r.outputs["alpha_rad"]
     assert b[lm.state_names.index("VT"), 0] == pytest.approx(48000.0 * np.cos(alpha) / model.mass.mass_slug, rel=1e-6)
     # The lag's own pole is -1/lag_s, and it is gone from the residualised model.

@@ -45,6 +45,13 @@ def run(args) -> int:
     print(_matrix("J (24), longitudinal", res.jacobians["longitudinal"], JACOBIAN_ROWS,
                   ["delta_e", "tau", "theta"] + (["vt"] if res.jacobians["longitudinal"].shape[1] > 3 else [])))
     print(_matrix("J (23), lateral", res.jacobians["lateral"], JACOBIAN_ROWS, ["delta_a", "delta_r", "phi", "psi"]))
+    aero = case.model.vehicle.aero
+    if hasattr(aero, "table1"):
+        o = case.model.evaluate(res.x[None], res.u[None]).outputs
+        t1 = aero.table1(o["mach"], np.degrees(o["alpha_arc_rad"]))
+        print(f"table 1 at Mach {o['mach'][0]:.4f}, alpha {np.degrees(o['alpha_arc_rad'][0]):.4f} deg "
+              "(about the moment reference; derivatives per rad): "
+              + ", ".join(f"{k} {float(v[0]):.5g}" for k, v in t1.items()))
     models = paper_models(case.model, res.x, res.u)
     shown = {}
     for label, lm in (("(31) lateral", models.lateral), ("(33) longitudinal", models.longitudinal),
