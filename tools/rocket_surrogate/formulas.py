@@ -398,14 +398,22 @@ def nose_wave_fleeman(mach):
     return (1.586 + 1.834 / m ** 2) * np.arctan(0.5 / (L_NOSE / D)) ** 1.69
 
 
+def _transonic_rise(mach, m_crit, m1, supersonic):
+    """Zero below m_crit, ``supersonic(M)`` from m1 on, and a cubic Hermite rise matching its value and slope at m1.
+
+    Wave drag has no linear theory between the critical Mach number and low supersonic speeds, so the
+    rise is a smooth blend, as semi-empirical methods do.
+    """
+    m = np.asarray(mach, float)
+    f1 = supersonic(m1)
+    d1 = (supersonic(m1 + 1e-6) - supersonic(m1 - 1e-6)) / 2e-6
+    rise = _hermite(m, m_crit, 0.0, 0.0, m1, f1, d1)
+    return np.where(m <= m_crit, 0.0, np.where(m < m1, rise, supersonic(np.maximum(m, m1))))
+
+
 def ca_nose_wave(mach):
     """Nose wave drag: Fleeman for M >= 1.05, cubic Hermite transonic rise from zero at M_CRIT_NOSE."""
-    m = np.asarray(mach, float)
-    m1 = 1.05
-    f1 = nose_wave_fleeman(m1)
-    d1 = (nose_wave_fleeman(m1 + 1e-6) - nose_wave_fleeman(m1 - 1e-6)) / 2e-6
-    rise = _hermite(m, M_CRIT_NOSE, 0.0, 0.0, m1, f1, d1)
-    return np.where(m <= M_CRIT_NOSE, 0.0, np.where(m < m1, rise, nose_wave_fleeman(np.maximum(m, m1))))
+    return _transonic_rise(mach, M_CRIT_NOSE, 1.05, nose_wave_fleeman)
 
 
 def fin_wave_ackeret(mach):
@@ -419,12 +427,8 @@ def fin_wave_ackeret(mach):
 
 
 def ca_fin_wave(mach):
-    m = np.asarray(mach, float)
-    m1 = 1.3
-    f1 = fin_wave_ackeret(m1)
-    d1 = (fin_wave_ackeret(m1 + 1e-6) - fin_wave_ackeret(m1 - 1e-6)) / 2e-6
-    rise = _hermite(m, M_CRIT_FIN, 0.0, 0.0, m1, f1, d1)
-    return np.where(m <= M_CRIT_FIN, 0.0, np.where(m < m1, rise, fin_wave_ackeret(np.maximum(m, m1))))
+    """Fin wave drag: Ackeret for M >= 1.3, cubic Hermite transonic rise from zero at M_CRIT_FIN."""
+    return _transonic_rise(mach, M_CRIT_FIN, 1.3, fin_wave_ackeret)
 
 
 def ca_base(mach, power_on, exit_area):
