@@ -201,3 +201,56 @@ def test_trimmed_level_flight_and_its_short_period(model, level_trim):
     eig = np.linalg.eigvals(lm.A)
     sp = eig[np.argmax(np.abs(eig.imag))]
     assert sp.real < 0 and abs(sp.imag) > 1.0                             # a stable, fast pitch oscillation
+
+
+def _motor_data(vehicle, **changes):
+    data = {**load_yaml(next(p for p in vehicle.files if p.name == "motor.yaml")), **changes}
+    return {k: v for k, v in data.items() if v is not None}
+
+
+def test_gimballed_nozzle_turns_the_thrust_by_eq_3(vehicle):
+    """Eq. (3): F = F_p [cos g2 cos g1, cos g2 sin g1, -sin g2], applied at the nozzle exit behind the CG."""
+    from hsct_sim.rocket_motor import RocketMotor
+    motor = RocketMotor.from_dict(_motor_data(vehicle, gimbal_limit_deg=6.0), vehicle.geometry.arc_bs_bl_wl_in, "test")
+    assert motor.input_names == ("TAU", "GIMBAL_G1", "GIMBAL_G2")
+    g1, g2 = np.radians(4.0), np.radians(-3.0)
+    states = motor.steady_states(np.array([[100.0, 4.0, -3.0]]))
+    states[:, M_PROP] = 1.0
+    thrust = motor.thrust_lbf(states, np.array([0.0]), np.array([0.0]))
+    fm = motor.forces_arc(thrust, states)[0]
+    f = thrust[0, 0]
+    assert fm[:3] == pytest.approx(f * np.array([np.cos(g2) * np.cos(g1), np.cos(g2) * np.sin(g1), -np.sin(g2)]))
+    # The nozzle is aft of the moment reference: a downward push there (g2 < 0) pitches the nose up.
+    assert fm[4] > 0 and fm[5] < 0
+    clipped = motor.steady_states(np.array([[100.0, 20.0, -20.0]]))
+    assert clipped[0, 2:] == pytest.approx([6.0, -6.0])
+
+
+@pytest.mark.parametrize("change, field", [({"reference_thrust_N": -5.0}, "reference_thrust_lbf"),
+                                           ({"specific_impulse_Nspkg": None, "specific_impulse_fps": 7000.0,
+                                             "specific_impulse_mps": 2000.0}, "specific_impulse_fps"),
+                                           ({"gimbal_limit_deg": 95.0}, "gimbal_limit_deg")])
+def test_bad_motor_data_names_the_field(vehicle, change, field):
+    from hsct_sim.rocket_motor import RocketMotor
+    from hsct_sim.tables import DataFileError
+    with pytest.raises(DataFileError, match=field):
+        RocketMotor.from_dict(_motor_data(vehicle, **change), vehicle.geometry.arc_bs_bl_wl_in, "motor.yaml")
+
+
+def test_aero_data_for_another_rocket_is_refused(vehicle, tmp_path):
+    """The aero file's reference must be the geometry's: a 10 % larger diameter is caught on loading."""
+    import yaml
+    from hsct_sim.rocket_aero import RocketAero
+    from hsct_sim.tables import DataFileError
+    src = next(p for p in vehicle.files if p.name == "aero.yaml")
+    data = load_yaml(src)
+    data["reference"]["d_m"] *= 1.1
+    bad = tmp_path / "aero.yaml"
+    bad.write_text(yaml.safe_dump(data))
+    with pytest.raises(DataFileError, match="reference.d_ft"):
+        RocketAero.from_file(bad, vehicle.geometry)
+    data["reference"]["d_m"] /= 1.1
+    data["fin_mixing"]["roll"] = [0.25, 0.25, -0.25]
+    bad.write_text(yaml.safe_dump(data))
+    with pytest.raises(DataFileError, match="fin_mixing.roll"):
+        RocketAero.from_file(bad, vehicle.geometry)
