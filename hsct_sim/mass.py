@@ -17,6 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .config_io import check_keys, has_number, number, require, require_mapping
+from .rigid_body import inertial_mass_matrix
 from .tables import DataFileError
 
 _SET_KEYS = {"description", "weight_lbf", "xcg_pmac", "ycg_bl_in", "zcg_wl_in",
@@ -149,7 +150,8 @@ def mass_properties(sets: dict, geometry, g0_fps2: float, mass_set: str | None =
 
 @dataclass
 class MassState:
-    """Mass properties at one evaluation, batched over aircraft."""
+    """Mass properties at one evaluation, batched over aircraft (the vectors and tensors of a constant
+    mass are unbatched, (3,) and (3, 3), and broadcast against the batch)."""
 
     weight_lbf: np.ndarray       # (n,) sea-level weight, m g0
     mass_slug: np.ndarray        # (n,)
@@ -157,6 +159,7 @@ class MassState:
     cg_bs_bl_wl_in: np.ndarray   # (n, 3)
     r_arc_ft: np.ndarray         # (n, 3) CG to ARC, body axes
     xcg_pmac: np.ndarray         # (n,)
+    inertial_matrix: np.ndarray  # (n, 6, 6) [M]_I of eq. (2.13)
 
 
 def _inertia_tensor(ixx, iyy, izz, ixz) -> np.ndarray:
@@ -188,6 +191,9 @@ class MassModel:
             raise ValueError(f"initial mass {initial.mass_slug:.6g} slug is below the dry mass set "
                              f"{dry_mass_set!r} ({self.dry_mass_slug:.6g} slug): negative propellant")
         self.initial_propellant_slug = max(propellant, 0.0)
+        self._inertia, self._cg = initial.inertia_slugft2, initial.cg_bs_bl_wl_in
+        self._r_arc = np.asarray(initial.r_arc_ft, dtype=float)
+        self._inertial_matrix = inertial_mass_matrix(np.asarray(initial.mass_slug), self._inertia)
         if self.variable:
             at_start = _interpolated(sets, initial.weight_lbf)
             self._offsets = {k: getattr(initial, k) - float(at_start[k]) for k in _INTERPOLATED}
@@ -197,14 +203,14 @@ class MassModel:
         propellant_slug = np.asarray(propellant_slug, dtype=float)
         ini = self.initial
         if not self.variable:
+            # Unbatched vectors and tensor broadcast where used: a constant mass costs nothing per aircraft.
             n = propellant_slug.shape
-            return MassState(np.full(n, ini.weight_lbf), np.full(n, ini.mass_slug),
-                             np.broadcast_to(ini.inertia_slugft2, n + (3, 3)),
-                             np.broadcast_to(ini.cg_bs_bl_wl_in, n + (3,)),
-                             np.broadcast_to(np.asarray(ini.r_arc_ft), n + (3,)), np.full(n, ini.xcg_pmac))
+            return MassState(np.full(n, ini.weight_lbf), np.full(n, ini.mass_slug), self._inertia,
+                             self._cg, self._r_arc, np.full(n, ini.xcg_pmac), self._inertial_matrix)
         mass = self.dry_mass_slug + np.maximum(propellant_slug, 0.0)
         weight = mass * self._g0
         p = {k: v + self._offsets[k] for k, v in _interpolated(self._sets, weight).items()}
         xcg_bs, r_arc = _cg_station_and_arc(self._geometry, p["xcg_pmac"], p["ycg_bl_in"], p["zcg_wl_in"])
-        return MassState(weight, mass, _inertia_tensor(p["ixx_slugft2"], p["iyy_slugft2"], p["izz_slugft2"], p["ixz_slugft2"]),
-                         np.stack([xcg_bs, p["ycg_bl_in"], p["zcg_wl_in"]], axis=-1), r_arc, p["xcg_pmac"])
+        inertia = _inertia_tensor(p["ixx_slugft2"], p["iyy_slugft2"], p["izz_slugft2"], p["ixz_slugft2"])
+        return MassState(weight, mass, inertia, np.stack([xcg_bs, p["ycg_bl_in"], p["zcg_wl_in"]], axis=-1), r_arc,
+                         p["xcg_pmac"], inertial_mass_matrix(mass, inertia))

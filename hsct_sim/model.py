@@ -39,7 +39,7 @@ from .earth import Earth
 from .frames import cross, t_bv, to_body
 from .mass import MassModel, MassProperties
 from .rigid_body import (earth_rate_body, euler_rates, flight_path_angles, gravity_force_body,
-                         inertial_forces, inertial_mass_matrix, ned_velocity, position_rates,
+                         inertial_forces, ned_velocity, position_rates,
                          rates_relative_to_local)
 from .vehicle import Vehicle
 
@@ -190,7 +190,7 @@ class AircraftModel:
         coeffs = self.vehicle.aero.coefficients(aero_in, self.options.rigid)
         f_aero = steady_forces_cg(coeffs, air, geo.s_ft2, geo.b_ft, geo.cbar_ft, r_arc)
         m_apparent = apparent_mass_matrix(coeffs, air, geo.s_ft2, geo.b_ft, geo.cbar_ft, r_arc)
-        m_total = inertial_mass_matrix(ms.mass_slug, ms.inertia_slugft2) + m_apparent     # (2.28)
+        m_total = ms.inertial_matrix + m_apparent                                          # (2.28)
 
         # Gravity (2.5)-(2.6) and inertial forces (2.26).
         g = earth.gravity_fps2(h)
@@ -231,9 +231,11 @@ class AircraftModel:
             "nx_g": n_cg[:, 0], "ny_g": n_cg[:, 1], "nz_g": n_cg[:, 2],
             "density_slugft3": atm.density_slugft3, "speed_of_sound_fps": atm.speed_of_sound_fps,
             "pressure_psf": atm.pressure_psf, "temperature_R": atm.temperature_R, "gravity_fps2": g,
-            "mass_slug": ms.mass_slug, "weight_lbf": ms.weight_lbf, "xcg_bs_in": ms.cg_bs_bl_wl_in[:, 0],
-            "xcg_pmac": ms.xcg_pmac, "ixx_slugft2": ms.inertia_slugft2[:, 0, 0],
-            "iyy_slugft2": ms.inertia_slugft2[:, 1, 1], "izz_slugft2": ms.inertia_slugft2[:, 2, 2],
+            "mass_slug": ms.mass_slug, "weight_lbf": ms.weight_lbf, "xcg_pmac": ms.xcg_pmac,
+            "xcg_bs_in": np.broadcast_to(ms.cg_bs_bl_wl_in[..., 0], h.shape),
+            "ixx_slugft2": np.broadcast_to(ms.inertia_slugft2[..., 0, 0], h.shape),
+            "iyy_slugft2": np.broadcast_to(ms.inertia_slugft2[..., 1, 1], h.shape),
+            "izz_slugft2": np.broadcast_to(ms.inertia_slugft2[..., 2, 2], h.shape),
             "CD": coeffs.CD, "CY": coeffs.CY, "CL": coeffs.CL, "Cl": coeffs.Cl, "Cm": coeffs.Cm, "Cn": coeffs.Cn,
         }
         for i, name in enumerate(("fx_aero_lbf", "fy_aero_lbf", "fz_aero_lbf", "mx_aero_ftlbf", "my_aero_ftlbf", "mz_aero_ftlbf")):
