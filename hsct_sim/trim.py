@@ -44,6 +44,7 @@ from .model import AircraftModel
 from .trim_condition import build, condition_from_state
 from .trim_options import CONSTRAINTS, PARAMETER_STEP_DEG, VARIABLES, setup
 from .trim_solver import solve_bounded
+from .units import FT_M, to_si
 
 
 @dataclass
@@ -80,14 +81,18 @@ class TrimResult:
     tolerances: dict = field(default_factory=dict)
     evaluations: int = 0
     input_units: tuple = ()
+    state_units: tuple = ()
 
-    def summary(self) -> str:
+    def summary(self, si: bool = False) -> str:
+        """A few lines for people; ``si`` gives speeds, altitude and the state vector in SI units."""
         o = self.outputs
+        speed = (o.get("vt_fps", np.nan) * FT_M, "m/s") if si else (o.get("vt_fps", np.nan), "ft/s")
+        alt = (self.x[S.H] * FT_M, "m") if si else (self.x[S.H], "ft")
         lines = [f"trim {self.option}" + (f" ({self.suboption}-trim)" if self.suboption not in ("", "none") else "")
                  + f": {'CONVERGED' if self.converged else 'NOT CONVERGED'} after {self.iterations} iterations "
                  f"({self.evaluations} model evaluations)", f"  {self.message}"]
-        lines.append(f"  Mach {o.get('mach', np.nan):.5f}  VT {o.get('vt_fps', np.nan):.3f} ft/s  "
-                     f"h {self.x[S.H]:.1f} ft  alpha {o.get('alpha_deg', np.nan):.5f} deg  "
+        lines.append(f"  Mach {o.get('mach', np.nan):.5f}  VT {speed[0]:.3f} {speed[1]}  "
+                     f"h {alt[0]:.1f} {alt[1]}  alpha {o.get('alpha_deg', np.nan):.5f} deg  "
                      f"beta {o.get('beta_deg', np.nan):.5f} deg  gamma {o.get('gamma_deg', np.nan):.5f} deg")
         lines.append(f"  phi {np.degrees(self.x[S.PHI]):.5f} deg  theta {np.degrees(self.x[S.THETA]):.5f} deg  "
                      f"psi {np.degrees(self.x[S.PSI]):.5f} deg  nz {o.get('nz_g', np.nan):.5f} g  "
@@ -96,7 +101,9 @@ class TrimResult:
         units = self.input_units or ("deg",) * len(self.input_names)
         nonzero = [f"{n} = {v:.6g} {un}" for n, v, un in zip(self.input_names, self.u, units) if v != 0.0]
         lines.append("  inputs: " + (", ".join(nonzero) if nonzero else "all zero"))
-        lines.append("  state: " + ", ".join(f"{n} = {v:.8g}" for n, v in zip(self.state_names, self.x)))
+        units = self.state_units or ("",) * len(self.state_names)
+        shown = [(v * to_si(un)[1], to_si(un)[0]) if si else (v, un) for v, un in zip(self.x, units)]
+        lines.append("  state: " + ", ".join(f"{n} = {v:.8g} {un}".rstrip() for n, (v, un) in zip(self.state_names, shown)))
         lines.append("  residuals: " + ", ".join(f"{k} = {v:.3e} {self.residual_units.get(k, '')}"
                                                  for k, v in self.residuals.items()))
         if self.at_limits:
@@ -349,4 +356,4 @@ def trim(model: AircraftModel, request: TrimRequest, x_guess=None, u_guess=None)
                       residuals, outcome.iterations if outcome else 0, at_limits, ineffective, message,
                       trim_parameters, outputs, prob.option, prob.suboption,
                       {c: CONSTRAINTS[c][0] for c in cnames}, {c: float(t) for c, t in zip(cnames, tol)},
-                      outcome.evaluations if outcome else 1, tuple(model.input_units))
+                      outcome.evaluations if outcome else 1, tuple(model.input_units), tuple(model.state_units))

@@ -32,6 +32,7 @@ def add_arguments(parser) -> None:
     parser.add_argument("--direction", choices=("left", "right"), default=None, help="turn direction")
     parser.add_argument("--surface", action="append", metavar="NAME=DEG",
                         help="base surface setting (repeat); default: figure 9.2's (DLE1, DLE4 10; DTE1, 2, 7, 8 3)")
+    parser.add_argument("--si", action="store_true", help="print speed, altitude and states in SI units")
     parser.add_argument("--fixed", action="append", metavar="NAME=DEG", help="hold an input at a value (repeat)")
     parser.add_argument("--limit", action="append", metavar="NAME=MIN:MAX",
                         help="limit a trim variable (alpha_deg, ...), parameter (thrust, ...) or input (repeat)")
@@ -84,7 +85,7 @@ def run(args) -> int:
     from ..trim import trim
     model, request, x_guess, u_guess = build(args)
     result = trim(model, request, x_guess, u_guess)
-    print(result.summary())
+    print(result.summary(si=args.si))
     if args.json:
         result.to_json(args.json)
     return 0 if result.converged else 1
