@@ -38,23 +38,13 @@ import numpy as np
 from . import preferred as P
 from . import state as S
 from .accelerometers import cg_load_factors, sensor_load_factors
-from .units import si_name, to_si
+from .units import si_name, to_si, unit_of_name
 
 FORCE_NAMES = ("X_lbf", "Y_lbf", "Z_lbf", "L_ftlbf", "M_ftlbf", "N_ftlbf")
 FORCE_UNITS = ("lbf", "lbf", "lbf", "ft-lbf", "ft-lbf", "ft-lbf")
 
-_SUFFIX_UNITS = (("_fps2", "ft/s^2"), ("_fps", "ft/s"), ("_rps2", "rad/s^2"), ("_rps", "rad/s"), ("_rad", "rad"),
-                 ("_deg", "deg"), ("_dps", "deg/s"), ("_psf", "lbf/ft^2"), ("_ftlbf", "ft-lbf"), ("_lbf", "lbf"),
-                 ("_g", "g"), ("_slugft3", "slug/ft^3"), ("_R", "degR"))
 _TO_DEGREES = {"rad": ("deg", "_rad", "_deg"), "rad/s": ("deg/s", "_rps", "_dps"),
                "rad/s^2": ("deg/s^2", "_rps2", "_dps2")}
-
-
-def output_unit(name: str) -> str:
-    for suffix, unit in _SUFFIX_UNITS:
-        if name.endswith(suffix):
-            return unit
-    return "-"
 
 
 def default_step(value: float, unit: str) -> float:
@@ -337,7 +327,7 @@ def linearize(model, x0, u0, states=None, inputs=None, outputs=None, preferred=F
         elif name in ev.outputs:
             k = model_outputs.index(name)
             c_b[i], d_b[i], y0[i] = jy[k, :nx], jy[k, nx:], ev.outputs[name][0]
-            units.append(output_unit(name))
+            units.append(unit_of_name(name))
             if name in ("vt_dot_fps2", "alpha_dot_rps", "beta_dot_rps"):
                 g_b[i] = tx[p_names.index({"vt_dot_fps2": "VT", "alpha_dot_rps": "alpha", "beta_dot_rps": "beta"}[name])]
             elif name[0] == "n" and name[1] in "xyz" and name.endswith("_g") and name[2] == "_":

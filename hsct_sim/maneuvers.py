@@ -10,7 +10,9 @@ KINDS = ("doublet", "step", "pulse", "ramp")
 
 @dataclass(frozen=True)
 class Maneuver:
-    """One scripted input change (degrees, seconds).
+    """One scripted input change, in the inputs' own unit (deg for surfaces and PLA, % for TAU) and seconds.
+
+    (``amplitude_deg`` keeps the HSCT's name: every Reference H input is in degrees.)
 
     doublet: +amplitude for ``duration_s``, then -amplitude for ``duration_s``;
     pulse: +amplitude for ``duration_s``; step: +amplitude from ``start_s`` on;

@@ -236,6 +236,9 @@ class AircraftModel:
             "ixx_slugft2": np.broadcast_to(ms.inertia_slugft2[..., 0, 0], h.shape),
             "iyy_slugft2": np.broadcast_to(ms.inertia_slugft2[..., 1, 1], h.shape),
             "izz_slugft2": np.broadcast_to(ms.inertia_slugft2[..., 2, 2], h.shape),
+            "ixz_slugft2": np.broadcast_to(-ms.inertia_slugft2[..., 0, 2], h.shape),
+            "ycg_bl_in": np.broadcast_to(ms.cg_bs_bl_wl_in[..., 1], h.shape),
+            "zcg_wl_in": np.broadcast_to(ms.cg_bs_bl_wl_in[..., 2], h.shape),
             "CD": coeffs.CD, "CY": coeffs.CY, "CL": coeffs.CL, "Cl": coeffs.Cl, "Cm": coeffs.Cm, "Cn": coeffs.Cn,
         }
         for i, name in enumerate(("fx_aero_lbf", "fy_aero_lbf", "fz_aero_lbf", "mx_aero_ftlbf", "my_aero_ftlbf", "mz_aero_ftlbf")):

@@ -5,7 +5,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .plotting import plot_responses
+from .plotting import plot_responses, responses_for
 from .scenario import Scenario, load_scenario
 from .simulation import TimeHistory, simulate
 from .turbulence import DrydenTurbulence
@@ -14,7 +14,7 @@ from .turbulence import DrydenTurbulence
 def run_scenario(scenario: Scenario, method: str | None = None) -> TimeHistory:
     turbulence = DrydenTurbulence(seed=scenario.turbulence_seed) if scenario.dryden else None
     return simulate(scenario.model, scenario.x0, scenario.schedule(), scenario.duration_s, scenario.dt_s,
-                    method or scenario.method, scenario.wind_ned_fps, turbulence)
+                    method or scenario.method, scenario.wind_ned_fps, turbulence, feedback=scenario.feedback())
 
 
 def damped_oscillation(t, y):
@@ -31,10 +31,77 @@ def damped_oscillation(t, y):
     return period, delta / np.sqrt(4 * np.pi ** 2 + delta ** 2)
 
 
+def burnout_index(th, aircraft: int = 0):
+    """Index of the first recorded step with zero thrust after thrust was positive (None: no burnout)."""
+    names = sorted(k for k in th.outputs if k.startswith("thrust") and k.endswith("_lbf"))
+    if not names:
+        return None
+    total = sum(np.asarray(th[n])[:, aircraft] for n in names)
+    burning = np.flatnonzero(total > 0)
+    if not len(burning):
+        return None
+    after = np.flatnonzero(total[burning[0]:] <= 0)
+    return int(burning[0] + after[0]) if len(after) else None
+
+
 def summary(scenario: Scenario, runs: dict) -> str:
+    mass = scenario.model.mass
+    varies = scenario.model.mass_model.variable
     lines = [f"{scenario.name}: {scenario.description}",
-             f"vehicle {scenario.vehicle.name}, mass {scenario.model.mass.weight_lbf:,.0f} lbf at "
-             f"{scenario.model.mass.xcg_pmac:.3f} %MAC, {scenario.duration_s:g} s at {1 / scenario.dt_s:g} Hz"]
+             f"vehicle {scenario.vehicle.name}, mass {mass.weight_lbf:,.0f} lbf at "
+             f"{mass.xcg_pmac:.3f} %MAC, {scenario.duration_s:g} s at {1 / scenario.dt_s:g} Hz" if not varies else
+             f"vehicle {scenario.vehicle.name}, launch mass {mass.mass_slug:.4f} slug ({mass.weight_lbf:,.1f} lbf), "
+             f"dry {scenario.model.mass_model.dry_mass_slug:.4f} slug, CG at body station {mass.xcg_bs_in:.2f} in, "
+             f"{scenario.duration_s:g} s at {1 / scenario.dt_s:g} Hz"]
+    if scenario.maneuvers or scenario.pitch_program is None:
+        lines += _lateral_table(scenario, runs)
+    if scenario.pitch_program is not None:
+        lines += _pitch_program_table(scenario, runs)
+    if varies:
+        lines += _boost_table(runs)
+    th = next(iter(runs.values()))
+    clamped = th.meta.get("table_lookups_clamped")
+    if clamped:
+        lines.append("")
+        lines.append(f"warning: data tables were evaluated outside their grids (edge values held): {clamped}")
+    lines.append("")
+    lines.append(f"final state ({next(iter(runs))}): h {th['h'][-1, 0]:.1f} ft, VT {th['vt_fps'][-1, 0]:.2f} ft/s, "
+                 f"Mach {th['mach'][-1, 0]:.4f}, psi {np.degrees(th['psi'][-1, 0]):.3f} deg")
+    return "\n".join(lines)
+
+
+def _pitch_program_table(scenario, runs) -> list:
+    prog = scenario.pitch_program
+    lines = ["", f"pitch program (theta_cmd {', '.join(f'{v:g}' for v in prog.theta_deg)} deg at "
+                 f"{', '.join(f'{v:g}' for v in prog.time_s)} s; K_theta {prog.k_theta_deg_per_deg:g}, "
+                 f"K_q {prog.k_q_deg_per_dps:g} on {', '.join(prog.elevator)})",
+             f"{'run':>8} {'|theta err| max':>16} {'at t':>7} {'elevator max':>13} {'alpha max':>10}"]
+    for label, th in runs.items():
+        err = np.degrees(th["theta"][:, 0]) - prog.theta_cmd_deg(th.time_s)
+        i = int(np.argmax(np.abs(err)))
+        idx, gains = prog.indices(th.input_names)
+        elev = th.inputs[:, 0, idx[0]] / gains[0]
+        lines.append(f"{label:>8} {abs(err[i]):16.3f} {th.time_s[i]:7.2f} {np.abs(elev).max():13.3f} "
+                     f"{np.degrees(np.abs(th['alpha_rad'][:, 0])).max():10.3f}")
+    return lines
+
+
+def _boost_table(runs) -> list:
+    lines = ["", "mass and thrust (slug, lbf, s, ft)",
+             f"{'run':>8} {'mass 0':>8} {'burnout':>8} {'mass bo':>8} {'mass end':>8} {'thrust 0':>9} "
+             f"{'thrust max':>10} {'h max':>12} {'Mach max':>8}"]
+    for label, th in runs.items():
+        m = th["mass_slug"][:, 0]
+        f = th["thrust1_lbf"][:, 0]
+        bo = burnout_index(th)
+        t_bo, m_bo = (th.time_s[bo], m[bo]) if bo is not None else (float("nan"), float("nan"))
+        lines.append(f"{label:>8} {m[0]:8.4f} {t_bo:8.2f} {m_bo:8.4f} {m[-1]:8.4f} {f[0]:9.2f} {f.max():10.2f} "
+                     f"{th['h'][:, 0].max():12.1f} {th['mach'][:, 0].max():8.4f}")
+    return lines
+
+
+def _lateral_table(scenario, runs) -> list:
+    lines = []
     header = f"{'run':>8} {'beta pk':>9} {'p pk':>9} {'r pk':>9} {'phi pk':>9} {'ny_s pk':>9} {'nz min/max':>15} {'DR period':>10} {'DR zeta':>8}"
     lines += ["", "peaks (deg, deg/s, g); Dutch roll from beta after the doublet", header]
     for label, th in runs.items():
@@ -49,15 +116,7 @@ def summary(scenario: Scenario, runs: dict) -> str:
             return y[np.argmax(np.abs(y))]
         lines.append(f"{label:>8} {pk(beta):9.3f} {pk(p):9.3f} {pk(r):9.3f} {pk(phi):9.3f} {pk(ny_s):9.4f} "
                      f"{nz.min():7.4f}/{nz.max():7.4f} {period:10.2f} {zeta:8.3f}")
-    th = next(iter(runs.values()))
-    clamped = th.meta.get("table_lookups_clamped")
-    if clamped:
-        lines.append("")
-        lines.append(f"warning: data tables were evaluated outside their grids (edge values held): {clamped}")
-    lines.append("")
-    lines.append(f"final state ({next(iter(runs))}): h {th['h'][-1, 0]:.1f} ft, VT {th['vt_fps'][-1, 0]:.2f} ft/s, "
-                 f"Mach {th['mach'][-1, 0]:.4f}, psi {np.degrees(th['psi'][-1, 0]):.3f} deg")
-    return "\n".join(lines)
+    return lines
 
 
 def run_and_report(scenario_name: str, out_dir, methods=None, rerun: str | None = None) -> str:
@@ -89,8 +148,7 @@ def run_and_report(scenario_name: str, out_dir, methods=None, rerun: str | None 
         log_to_rrd(out / f"{scenario.name}_{next(iter(runs))}_bag", spawn=rerun == "spawn",
                    connect=None if rerun == "spawn" else rerun)
     png = out / f"{scenario.name}.png"
-    rudders = tuple(n for m in scenario.maneuvers for n in m.inputs)
-    plot_responses(runs, png, scenario.description, inputs=tuple(dict.fromkeys(rudders))[:1])
+    plot_responses(runs, png, scenario.description, **responses_for(scenario, runs))
     written.append(png)
     text = summary(scenario, runs) + "\n\nwrote:\n" + "\n".join(f"  {p}" for p in written)
     return text + "".join(f"\nlog not written: {n}" for n in notes)

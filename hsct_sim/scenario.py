@@ -3,6 +3,15 @@
 A scenario is the report's set-up m-file (figure 8.4) as data; see
 ``config/scenarios/yaw_doublet.yaml``.  Angles in the file are in degrees
 (``*_deg``), rates in rad/s (``*_rps``) as the report's state vector has them.
+
+The held controls are ``controls`` in each input's own unit (``model.input_units``:
+deg for surfaces and power levers, % for a rocket's thrust command TAU);
+``controls_deg``, the HSCT files' spelling, means the same (every HSCT input is
+in degrees).  A maneuver's ``amplitude`` (or ``amplitude_deg``) is likewise in
+its inputs' unit.  ``pitch_program`` (optional) flies a pitch-attitude schedule
+with a loop on the elevator, :mod:`hsct_sim.pitch_program`; ``hsct-sim run``
+closes that loop (``Scenario.feedback``), the ROS controller node reads the same
+section from its ``maneuver_file``.  See ``config/scenarios/rocket_boost.yaml``.
 """
 from __future__ import annotations
 
@@ -15,11 +24,13 @@ from .initial_conditions import full_state, rigid_state
 from .maneuvers import InputSchedule, Maneuver
 from .mass import mass_properties
 from .model import AircraftModel, ModelOptions
+from .pitch_program import PitchProgram, PitchProgramError, PitchProgramFeedback
 from .tables import DataFileError
 from .vehicle import Vehicle, load_vehicle
 
-_TOP = {"name", "description", "provenance", "vehicle", "mass", "flags", "initial_state", "controls_deg",
-        "sensors", "maneuvers", "integration", "turbulence", "wind_ned_fps"}
+_TOP = {"name", "description", "provenance", "vehicle", "mass", "flags", "initial_state", "controls_deg", "controls",
+        "sensors", "maneuvers", "integration", "turbulence", "wind_ned_fps", "pitch_program", "notes"}
+_MANEUVER = {"inputs", "kind", "start_s", "amplitude", "amplitude_deg", "duration_s"}
 _MASS = {"mass_set", "autowt", "autocg", "weight_lbf", "xcg_pmac", "ycg_bl_in", "zcg_wl_in"}
 _FLAGS = {"rigid", "tlimit", "rotation", "dryden", "translational_form"}
 _IC = {"u_fps", "v_fps", "w_fps", "p_rps", "q_rps", "r_rps", "h_ft", "lat_deg", "lon_deg",
@@ -45,9 +56,14 @@ class Scenario:
     sensor_names: tuple = ()
     source: str = ""
     raw: dict = field(default_factory=dict)
+    pitch_program: PitchProgram | None = None
 
     def schedule(self) -> InputSchedule:
         return InputSchedule(self.model.input_names, self.u0, self.maneuvers)
+
+    def feedback(self):
+        """The closed loop of the scenario for :func:`hsct_sim.simulation.simulate` (None: open loop)."""
+        return PitchProgramFeedback(self.pitch_program, self.model) if self.pitch_program is not None else None
 
 
 def _bool(d, key, src, where, default):
@@ -99,18 +115,23 @@ def load_scenario(name_or_path) -> Scenario:
                         rates_rps=(num["p_rps"], num["q_rps"], num["r_rps"]),
                         rates_reference=ic.get("rates_reference", "inertial"))
 
-    controls = data.get("controls_deg") or {}
+    if "controls" in data and "controls_deg" in data:
+        raise DataFileError(src, "controls", "give the held controls as controls or controls_deg, not both")
+    ckey = "controls" if "controls" in data else "controls_deg"
+    controls = data.get(ckey) or {}
     u0 = np.zeros(model.n_inputs)
     for key in controls:
         if key not in model.input_names:
-            raise DataFileError(src, f"controls_deg.{key}", f"unknown input; inputs are {model.input_names}")
-        u0[model.input_index(key)] = number(controls, key, src, "controls_deg")
+            raise DataFileError(src, f"{ckey}.{key}", f"unknown input; inputs are {model.input_names}")
+        u0[model.input_index(key)] = number(controls, key, src, ckey)
     x0 = full_state(model, rigid, u0)
 
     maneuvers = []
     for i, mv in enumerate(data.get("maneuvers") or []):
         where = f"maneuvers[{i}]"
-        check_keys(mv, {"inputs", "kind", "start_s", "amplitude_deg", "duration_s"}, src, where)
+        check_keys(mv, _MANEUVER, src, where)
+        if "amplitude" in mv and "amplitude_deg" in mv:
+            raise DataFileError(src, f"{where}.amplitude", "give amplitude or amplitude_deg, not both")
         inputs = mv.get("inputs")
         inputs = (inputs,) if isinstance(inputs, str) else tuple(inputs or ())
         for name in inputs:
@@ -118,9 +139,17 @@ def load_scenario(name_or_path) -> Scenario:
                 raise DataFileError(src, f"{where}.inputs", f"unknown input {name!r}; inputs are {model.input_names}")
         try:
             maneuvers.append(Maneuver(inputs, str(mv.get("kind")), number(mv, "start_s", src, where),
-                                      number(mv, "amplitude_deg", src, where), number(mv, "duration_s", src, where, 1.0)))
+                                      number(mv, "amplitude" if "amplitude" in mv else "amplitude_deg", src, where),
+                                      number(mv, "duration_s", src, where, 1.0)))
         except ValueError as exc:
             raise DataFileError(src, where, str(exc)) from None
+
+    program = None
+    if data.get("pitch_program") is not None:
+        try:
+            program = PitchProgram.from_dict(data["pitch_program"], model.input_names, src)
+        except PitchProgramError as exc:
+            raise DataFileError(src, "pitch_program", str(exc).removeprefix(f"{src}: ")) from None
 
     integ = data.get("integration") or {}
     check_keys(integ, _INTEGRATION, src, "integration")
@@ -137,4 +166,5 @@ def load_scenario(name_or_path) -> Scenario:
     return Scenario(str(data.get("name", path.stem)), str(data.get("description", "")), vehicle, model, x0, u0,
                     maneuvers, str(integ.get("method", "euler")), 1.0 / rate,
                     number(integ, "duration_s", src, "integration", 20.0),
-                    _bool(f, "dryden", src, "flags", False), int(turb.get("seed", 0)), wind, tuple(names), src, data)
+                    _bool(f, "dryden", src, "flags", False), int(turb.get("seed", 0)), wind, tuple(names), src, data,
+                    program)

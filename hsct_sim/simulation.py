@@ -7,6 +7,7 @@ import numpy as np
 
 from .integrators import get_stepper
 from .model import AircraftModel
+from .units import unit_of_name
 
 
 class SimulationError(RuntimeError):
@@ -25,6 +26,7 @@ class TimeHistory:
     state_units: tuple
     input_names: tuple
     meta: dict = field(default_factory=dict)
+    input_units: tuple = ()     # each input's unit (deg for surfaces and PLA, % for a rocket's TAU); () = all deg
 
     def __getitem__(self, name: str) -> np.ndarray:
         """A named signal, shape (time, aircraft): a state, an input or an output."""
@@ -42,10 +44,11 @@ class TimeHistory:
         yield "time", "s", self.time_s
         for i, (n, un) in enumerate(zip(self.state_names, self.state_units)):
             yield n, un, self.states[:, aircraft, i]
-        for i, n in enumerate(self.input_names):
-            yield n, "deg", self.inputs[:, aircraft, i]
+        units = self.input_units or ("deg",) * len(self.input_names)
+        for i, (n, un) in enumerate(zip(self.input_names, units)):
+            yield n, un, self.inputs[:, aircraft, i]
         for n in sorted(self.outputs):
-            yield n, _unit_of(n), self.outputs[n][:, aircraft]
+            yield n, unit_of_name(n), self.outputs[n][:, aircraft]
 
     def to_csv(self, path, aircraft: int = 0) -> None:
         """CSV with one header row 'name [unit]'."""
@@ -55,26 +58,18 @@ class TimeHistory:
                    fmt="%.10g")
 
 
-_SUFFIX_UNITS = (("_fps2", "ft/s^2"), ("_fps", "ft/s"), ("_rps", "rad/s"), ("_rad", "rad"), ("_deg", "deg"),
-                 ("_psf", "lbf/ft^2"), ("_lbf", "lbf"), ("_ftlbf", "ft-lbf"), ("_g", "g"), ("_slugft3", "slug/ft^3"),
-                 ("_R", "degR"))
-
-
-def _unit_of(name: str) -> str:
-    for suffix, unit in _SUFFIX_UNITS:
-        if name.endswith(suffix):
-            return unit
-    return "-"
-
-
 def simulate(model: AircraftModel, x0, inputs, t_final_s: float, dt_s: float, method: str = "euler",
-             wind_ned_fps=None, turbulence=None, record_every: int = 1) -> TimeHistory:
+             wind_ned_fps=None, turbulence=None, record_every: int = 1, feedback=None) -> TimeHistory:
     """Integrate from x0 (n_states,) or (n, n_states) over [0, t_final_s] at fixed step dt_s.
 
     ``inputs`` is a callable t -> u (n_inputs,) or (n, n_inputs) (see
     :class:`hsct_sim.maneuvers.InputSchedule`), held constant over each step.
     ``turbulence`` (a :class:`hsct_sim.turbulence.DrydenTurbulence`) adds
     body-axis gusts sampled once per step (the report's DRYDEN flag).
+    ``feedback`` (optional) closes a loop: a callable (t, x (n, n_states), u
+    (n, n_inputs)) -> u that turns the scheduled inputs into those applied over
+    the step from the state at its start, as a controller node does in lockstep
+    (e.g. :class:`hsct_sim.pitch_program.PitchProgramFeedback`).
     Outputs are recorded at each step's start, before it is taken.
     """
     if not (np.isfinite(dt_s) and dt_s > 0 and np.isfinite(t_final_s) and t_final_s >= 0):
@@ -88,6 +83,8 @@ def simulate(model: AircraftModel, x0, inputs, t_final_s: float, dt_s: float, me
     for k in range(n_steps + 1):
         t = k * dt_s
         u = np.broadcast_to(np.asarray(inputs(t), dtype=float), (x.shape[0], model.n_inputs))
+        if feedback is not None:
+            u = np.broadcast_to(np.asarray(feedback(t, x, u), dtype=float), (x.shape[0], model.n_inputs))
         _check_finite(u, model.input_names, t, "input")
         gust = turbulence.step(dt_s, _airspeed(x), x[:, 6]) if turbulence is not None else None
         record = k % record_every == 0
@@ -113,7 +110,8 @@ def simulate(model: AircraftModel, x0, inputs, t_final_s: float, dt_s: float, me
     return TimeHistory(np.array(times), np.array(xs), np.array(us), outputs, model.state_names,
                        model.state_units, model.input_names,
                        {"dt_s": dt_s, "method": method,
-                        "table_lookups_clamped": {k: v for k, v in clamped.items() if v}})
+                        "table_lookups_clamped": {k: v for k, v in clamped.items() if v}},
+                       tuple(model.input_units))
 
 
 def _airspeed(x):

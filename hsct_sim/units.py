@@ -46,3 +46,18 @@ def si_name(name: str) -> str:
 def to_si(unit: str) -> tuple:
     """(SI unit, factor) for a core unit: SI value = factor * core value; units without one map to themselves."""
     return TO_SI.get(unit, (unit, 1.0))
+
+
+# Name suffix -> unit, for outputs named after their unit (``vt_fps``); longer suffixes first.
+NAME_SUFFIX_UNITS = (("_fps2", "ft/s^2"), ("_fps", "ft/s"), ("_rps2", "rad/s^2"), ("_rps", "rad/s"), ("_rad", "rad"),
+                     ("_deg", "deg"), ("_dps", "deg/s"), ("_psf", "lbf/ft^2"), ("_ftlbf", "ft-lbf"), ("_lbf", "lbf"),
+                     ("_g", "g"), ("_slugft3", "slug/ft^3"), ("_slugft2", "slug-ft^2"), ("_slug", "slug"),
+                     ("_pmac", "%MAC"), ("_in", "in"), ("_R", "degR"))
+
+
+def unit_of_name(name: str) -> str:
+    """The unit a quantity's name ends in, or "-" if it names none."""
+    for suffix, unit in NAME_SUFFIX_UNITS:
+        if name.endswith(suffix):
+            return unit
+    return "-"

@@ -6,7 +6,8 @@ from pathlib import Path
 
 import numpy as np
 
-HELP = "write a PNG of a run log's main responses (sideslip, rates, bank, accelerations, thrust, rudder)"
+HELP = ("write a PNG of a run log's main responses (sideslip, rates, bank, accelerations, thrust, rudder; "
+        "a boost's attitude, trajectory, thrust and mass when the mass changes)")
 
 
 def add_arguments(parser) -> None:
@@ -25,18 +26,29 @@ class _Histories:
         return np.asarray(self.h[name])[:, None]
 
 
+def _mass_varies(h) -> bool:
+    m = h.get("mass_slug")
+    return m is not None and len(m) > 1 and np.nanmax(m) > np.nanmin(m)
+
+
 def run(args) -> int:
-    from ..plotting import MAIN_RESPONSES, plot_responses
+    from ..plotting import BOOST_RESPONSES, MAIN_RESPONSES, plot_responses
     from ..recording.reader import read_log
+    from ..recording.rerun_export import vehicle_of
     log = read_log(args.log)
     h = log.time_histories()
     if "time_s" not in h:
         print(f"hsct-sim plot: {args.log}: no flight-state messages" +
               (f" ({log.stopped_at})" if log.stopped_at else ""), file=sys.stderr)
         return 2
-    signals = [s for s in MAIN_RESPONSES if s[0] in h]
-    signals += [(n, label, 1.0) for n, label in (("thrust1_lbf", "thrust engine 1 [lbf]"),) if n in h]
-    inputs = tuple(n for n in ("DRUD1",) if n in h)
+    if _mass_varies(h):                     # a boost: attitude, trajectory, thrust and the burning mass
+        signals = [s for s in BOOST_RESPONSES if s[0] in h]
+        surfaces = vehicle_of(log)[1] or []
+        inputs = tuple(surfaces[:1])
+    else:
+        signals = [s for s in MAIN_RESPONSES if s[0] in h]
+        signals += [(n, label, 1.0) for n, label in (("thrust1_lbf", "thrust engine 1 [lbf]"),) if n in h]
+        inputs = tuple(n for n in ("DRUD1",) if n in h)
     src = Path(args.log)
     out = Path(args.out) if args.out else (src.with_suffix(".png") if src.suffix == ".mcap" else
                                            src.parent / f"{src.name}.png")

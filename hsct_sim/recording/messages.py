@@ -14,6 +14,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .. import state as S
+from ..units import FT_M, IN_M, SLUG_KG
 from . import topics as T
 
 NS_PER_S = 1_000_000_000
@@ -80,13 +82,103 @@ def _surface_field(input_name: str) -> str:
     return f"{input_name.lower()}_deg"
 
 
+# ---- what the nodes and the batch recorder both publish (one definition, no ROS) ----------------------------
+def engine_commands(model, u) -> np.ndarray:
+    """Each engine's command (n, count): its first engine input (PLA1..n, a rocket's TAU), within the input limits."""
+    eng = model.engines
+    cmd = np.clip(np.asarray(u, dtype=float)[..., model.n_surfaces:], eng.input_min, eng.input_max)
+    return cmd[..., :eng.count]
+
+
+def engine_thrust_limits(model, x, mach) -> tuple:
+    """(thrust_max, thrust_min) (n, count), lbf, for states x (n, n_states) and Mach (n,).
+
+    An engine with thrust-limit tables (the HSCT's, TLIMIT) gives them.  Any other engine (a rocket motor,
+    the F-15's throttles) gives the thrust it would settle at with its inputs at their maximum / minimum, at
+    the current altitude and Mach and with the propellant now on board: for the rocket, eq. (4) at its
+    maximum and minimum thrust command (F_ref + (p_ref - p_a) A_e at 100 %; tau_min F_ref / 100 + the same
+    pressure term at tau_min) while it burns, and 0 and 0 after burnout.
+    """
+    eng = model.engines
+    x = np.atleast_2d(np.asarray(x, dtype=float))
+    n = x.shape[0]
+    h = x[:, S.H]
+    mach = np.asarray(mach, dtype=float).reshape(n)
+    if hasattr(eng, "thrust_limits_lbf"):
+        tmax, tmin = eng.thrust_limits_lbf(h, mach, model.options.tlimit)
+    else:
+        states = x[:, S.N_RIGID:]
+        prop = list(eng.propellant_states)
+        limits = []
+        for lim in (eng.input_max, eng.input_min):
+            s = np.array(eng.steady_states(np.broadcast_to(np.asarray(lim, dtype=float), (n, len(lim)))), dtype=float)
+            s[:, prop] = states[:, prop]
+            limits.append(eng.thrust_lbf(s, h, mach, model.options.tlimit))
+        tmax, tmin = limits
+    return tuple(np.broadcast_to(np.asarray(v, dtype=float).reshape(n, -1), (n, eng.count)) for v in (tmax, tmin))
+
+
+def mass_fields(model, outputs) -> dict:
+    """geometry_msgs/Inertia fields (SI) of the mass properties in ``outputs`` (model outputs, arrays or floats).
+
+    m (kg); com: the CG in the station-datum frame (:data:`topics.STATION_FRAME`, FLU, m); the inertia tensor
+    about the CG in FLU axes (kg m^2; FRD -> FLU leaves ixx, iyy, izz and the tensor's xz element, which is the
+    report's Ixz, eq. 2.10).  Mass, body station of the CG and the principal inertias come from the outputs (they
+    change as propellant burns); the CG's butt line and waterline and Ixz, which the model does not output, are
+    the run's initial ones (constant for the HSCT; zero for the rocket, whose mass sets are axisymmetric).
+    """
+    ini = model.mass
+    inertia = SLUG_KG * FT_M ** 2
+
+    def out(name, default):
+        return outputs[name] if name in outputs else default
+    return {"inertia.m": np.asarray(out("mass_slug", ini.mass_slug), dtype=float) * SLUG_KG,
+            "inertia.com.x": -np.asarray(out("xcg_bs_in", ini.xcg_bs_in), dtype=float) * IN_M,
+            "inertia.com.y": -np.asarray(out("ycg_bl_in", ini.ycg_bl_in), dtype=float) * IN_M,
+            "inertia.com.z": np.asarray(out("zcg_wl_in", ini.zcg_wl_in), dtype=float) * IN_M,
+            "inertia.ixx": np.asarray(out("ixx_slugft2", ini.ixx_slugft2), dtype=float) * inertia,
+            "inertia.iyy": np.asarray(out("iyy_slugft2", ini.iyy_slugft2), dtype=float) * inertia,
+            "inertia.izz": np.asarray(out("izz_slugft2", ini.izz_slugft2), dtype=float) * inertia,
+            "inertia.ixz": np.asarray(out("ixz_slugft2", ini.ixz_slugft2), dtype=float) * inertia,
+            "inertia.ixy": np.zeros_like(np.asarray(out("mass_slug", ini.mass_slug), dtype=float)),
+            "inertia.iyz": np.zeros_like(np.asarray(out("mass_slug", ini.mass_slug), dtype=float))}
+
+
+def mass_from_fields(m, com, ixx, iyy, izz, ixz) -> dict:
+    """The time-history names (core units) of geometry_msgs/Inertia values: the inverse of :func:`mass_fields`."""
+    inertia = SLUG_KG * FT_M ** 2
+    return {"mass_slug": np.asarray(m) / SLUG_KG, "xcg_bs_in": -np.asarray(com[0]) / IN_M,
+            "ycg_bl_in": -np.asarray(com[1]) / IN_M, "zcg_wl_in": np.asarray(com[2]) / IN_M,
+            "ixx_slugft2": np.asarray(ixx) / inertia, "iyy_slugft2": np.asarray(iyy) / inertia,
+            "izz_slugft2": np.asarray(izz) / inertia, "ixz_slugft2": np.asarray(ixz) / inertia}
+
+
+def cg_location_in(model, outputs) -> tuple:
+    """(bs, bl, wl) of the CG, in, from the outputs (body station; butt line and waterline as in :func:`mass_fields`)."""
+    ini = model.mass
+    return (outputs["xcg_bs_in"] if "xcg_bs_in" in outputs else ini.xcg_bs_in,
+            outputs["ycg_bl_in"] if "ycg_bl_in" in outputs else ini.ycg_bl_in,
+            outputs["zcg_wl_in"] if "zcg_wl_in" in outputs else ini.zcg_wl_in)
+
+
+def named_commands(input_names) -> bool:
+    """Whether a vehicle is commanded with NamedInputs: its inputs are not exactly the SurfaceCommand and
+    ThrottleCommand fields (the Reference H's 18 surfaces, gear and PLA1..4 are; a rocket's fins and TAU are
+    not, nor would a two-engine vehicle's PLA1, PLA2 be: the node rejects a command naming unknown inputs)."""
+    fields = {f for f in _fields_of(T.TYPES[T.SURFACE_COMMAND]) | _fields_of(T.TYPES[T.THROTTLE_COMMAND])
+              if f.endswith("_deg")}
+    return {_surface_field(n) for n in input_names} != fields
+
+
 def time_history_tables(th, scenario, aircraft: int = 0, clock: bool = False, commands: bool = False) -> list:
     """The topics of a batch run, in the order a node would first publish them.
 
-    Always: vehicle info, flight state, accelerometers, engines and the
-    applied inputs (every command the model integrated, deg).  ``commands``
-    adds the SurfaceCommand/ThrottleCommand a controller would have sent
-    (the same numbers again), ``clock`` a /clock topic (a replay makes its own).
+    Always: vehicle info, flight state, accelerometers, engines, mass
+    properties and the applied inputs (every command the model integrated, in
+    each input's unit).  ``commands`` adds the SurfaceCommand/ThrottleCommand a
+    controller would have sent (the same numbers again; NamedInputs on
+    controls/named for a vehicle whose inputs are not those messages' fields),
+    ``clock`` a /clock topic (a replay makes its own).
     """
     model = scenario.model
     ns = stamps_ns(th.time_s)
@@ -105,7 +197,9 @@ def time_history_tables(th, scenario, aircraft: int = 0, clock: bool = False, co
         "sensor_bs_in": [float(s[0]) for s in model.sensors_bs_bl_wl_in],
         "sensor_bl_in": [float(s[1]) for s in model.sensors_bs_bl_wl_in],
         "sensor_wl_in": [float(s[2]) for s in model.sensors_bs_bl_wl_in],
-        "weight_lbf": float(model.mass.weight_lbf), "xcg_pmac": float(model.mass.xcg_pmac),
+        # The mass at the run's first step (constant for the HSCT; the mass topic has it at every step).
+        "weight_lbf": float(th["weight_lbf"][0, aircraft]) if "weight_lbf" in th.outputs else float(model.mass.weight_lbf),
+        "xcg_pmac": float(th["xcg_pmac"][0, aircraft]) if "xcg_pmac" in th.outputs else float(model.mass.xcg_pmac),
         "earth_rotation": bool(model.earth.rotating), "turbulence": bool(scenario.dryden),
         "turbulence_seed": int(scenario.turbulence_seed), "lockstep": False,
     }
@@ -127,13 +221,16 @@ def time_history_tables(th, scenario, aircraft: int = 0, clock: bool = False, co
     # Gusts are not kept in a TimeHistory; with turbulence off they are zero, which the template says.
     tables.append(TopicTable(T.FLIGHT_STATE, T.TYPES[T.FLIGHT_STATE], fs, cols, ns))
 
-    cg = [float(c) for c in model.mass.cg_bs_bl_wl_in]
+    outs = {k: v[:, aircraft] for k, v in th.outputs.items()}
+    cg = [np.broadcast_to(np.asarray(c, dtype=float), (n,)) for c in cg_location_in(model, outs)]
     acc = {"header": _header(),
-           "cg": {"name": "cg", "bs_in": cg[0], "bl_in": cg[1], "wl_in": cg[2], "gravity_bias_removed": False},
+           "cg": {"name": "cg", "bs_in": float(cg[0][0]), "bl_in": float(cg[1][0]), "wl_in": float(cg[2][0]),
+                  "gravity_bias_removed": False},
            "sensors": [{"name": name, "bs_in": float(loc[0]), "bl_in": float(loc[1]), "wl_in": float(loc[2]),
                         "gravity_bias_removed": True}
                        for name, loc in zip(scenario.sensor_names, model.sensors_bs_bl_wl_in)]}
     cols = dict(stamp)
+    cols["cg.bs_in"], cols["cg.bl_in"], cols["cg.wl_in"] = cg
     for axis in "xyz":
         cols[f"cg.n{axis}_g"] = th[f"n{axis}_g"][:, aircraft]
         for k in range(len(acc["sensors"])):
@@ -142,21 +239,22 @@ def time_history_tables(th, scenario, aircraft: int = 0, clock: bool = False, co
 
     engines = model.engines
     if engines is not None and engines.count:
-        h = th["h"][:, aircraft]
-        mach = th["mach"][:, aircraft]
-        tmax, tmin = engines.thrust_limits_lbf(h, mach, model.options.tlimit)
-        tmax = np.broadcast_to(np.asarray(tmax, dtype=float).reshape(n, -1), (n, engines.count))
-        tmin = np.broadcast_to(np.asarray(tmin, dtype=float).reshape(n, -1), (n, engines.count))
+        tmax, tmin = engine_thrust_limits(model, th.states[:, aircraft, :], th["mach"][:, aircraft])
+        command = engine_commands(model, th.inputs[:, aircraft, :])
         names = list(getattr(engines, "names", None) or [f"engine{k + 1}" for k in range(engines.count)])
         eng = {"header": _header(), "engines": [{"name": str(nm)} for nm in names]}
         cols = dict(stamp)
         for k in range(engines.count):
-            cols[f"engines.{k}.pla_command_deg"] = th[f"PLA{k + 1}"][:, aircraft]
+            cols[f"engines.{k}.pla_command_deg"] = command[:, k]
             cols[f"engines.{k}.pla_filtered_deg"] = th[f"pla{k + 1}_filtered_deg"][:, aircraft]
             cols[f"engines.{k}.net_thrust_lbf"] = th[f"thrust{k + 1}_lbf"][:, aircraft]
             cols[f"engines.{k}.thrust_max_lbf"] = tmax[:, k]
             cols[f"engines.{k}.thrust_min_lbf"] = tmin[:, k]
         tables.append(TopicTable(T.ENGINES, T.TYPES[T.ENGINES], eng, cols, ns))
+
+    tables.append(TopicTable(T.MASS, T.TYPES[T.MASS], {"header": _header(T.STATION_FRAME), "inertia": {"com": {}}},
+                             dict(stamp, **{k: np.broadcast_to(v, (n,)) for k, v in mass_fields(model, outs).items()}),
+                             ns))
 
     applied = {"header": _header(""), "names": list(model.input_names), "values_deg": [0.0] * model.n_inputs}
     tables.append(TopicTable(T.CONTROLS_APPLIED, T.TYPES[T.CONTROLS_APPLIED], applied,
@@ -168,6 +266,10 @@ def time_history_tables(th, scenario, aircraft: int = 0, clock: bool = False, co
 
 
 def _command_tables(th, model, stamp, ns, aircraft):
+    if named_commands(model.input_names):
+        named = {"header": _header(""), "names": list(model.input_names), "values_deg": [0.0] * model.n_inputs}
+        return [TopicTable(T.NAMED_COMMAND, T.TYPES[T.NAMED_COMMAND], named,
+                           dict(stamp, values_deg=th.inputs[:, aircraft, :]), ns)]
     tables = []
     surf_fields = _fields_of(T.TYPES[T.SURFACE_COMMAND])
     cols = dict(stamp)

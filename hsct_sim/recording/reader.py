@@ -5,7 +5,9 @@ so a log cut short by a crash or damaged on disk still yields everything
 before the damage, and :attr:`LogData.stopped_at` says where reading stopped
 and why.  ``time_histories(path)`` is the one call that returns a run's
 signals as named numpy arrays (the TimeHistory names: states, inputs,
-outputs; units in the names).
+outputs; units in the names).  The mass properties (topic ``mass``,
+geometry_msgs/InertiaStamped, SI) come back in the core's units as
+``mass_slug``, ``xcg_bs_in``, ``ixx_slugft2``, ...
 """
 from __future__ import annotations
 
@@ -18,7 +20,7 @@ from mcap.stream_reader import StreamReader, breakup_chunk
 from mcap_ros2.decoder import DecoderFactory
 
 from .bag import find_mcap
-from .messages import FLIGHT_STATE_SIGNALS, NS_PER_S
+from .messages import FLIGHT_STATE_SIGNALS, NS_PER_S, mass_from_fields
 
 
 @dataclass
@@ -205,6 +207,14 @@ def _time_histories(log: LogData) -> dict:
                 g[f"thrust{k + 1}_min_lbf"] = lambda m, k=k: m.engines[k].thrust_min_lbf
             return g
         aligned(topic, eng)
+    for topic in log.topics_of_type("/InertiaStamped")[:1]:
+        # mass_slug, xcg_bs_in, ycg_bl_in, zcg_wl_in, ixx_slugft2, ... (hsct_sim.recording.messages.mass_fields)
+        def inertia(m0):
+            def get(name):
+                return lambda m: mass_from_fields(m.inertia.m, (m.inertia.com.x, m.inertia.com.y, m.inertia.com.z),
+                                                  m.inertia.ixx, m.inertia.iyy, m.inertia.izz, m.inertia.ixz)[name]
+            return {name: get(name) for name in mass_from_fields(0.0, (0.0, 0.0, 0.0), 0.0, 0.0, 0.0, 0.0)}
+        aligned(topic, inertia)
     applied = [t for t in log.topics_of_type("/NamedInputs") if t.endswith("applied")] or \
         log.topics_of_type("/NamedInputs")[:1]
     for topic in applied[:1]:

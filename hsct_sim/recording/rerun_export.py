@@ -4,9 +4,11 @@ Scene: ``/world`` is a local North-East-Down frame at the first position
 (x north, y east, z down, ft; flat-Earth approximation around the start,
 adequate for the tens of miles a run covers); ``/world/aircraft`` moves and
 rotates with the body (FRD axes, Euler 3-2-1 attitude), carrying a simple
-arrow-wing mesh of the Reference H; ``/world/flight_path`` is the CG track.
+mesh of the vehicle (the Reference H's arrow wing, or a finned rocket body for
+a rocket, :func:`vehicle_mesh`); ``/world/flight_path`` is the CG track.
 Time series (angles in degrees for reading, units in every name) go under
-``/states``, ``/air_data``, ``/accelerometers``, ``/engines``, ``/surfaces``
+``/states``, ``/air_data``, ``/accelerometers``, ``/engines``, ``/mass`` (mass,
+CG and inertias, which change as a rocket burns its propellant), ``/surfaces``
 and ``/commands``; a blueprint lays them out.  The timeline is ``sim_time``.
 """
 from __future__ import annotations
@@ -36,6 +38,40 @@ def arrow_wing_mesh():
     return v, tris
 
 
+def rocket_mesh(length_ft=9.84, diameter_ft=0.656, nose_ft=1.64, cg_from_nose_ft=5.25, fin_root_ft=1.3,
+                fin_tip_ft=0.5, fin_span_ft=0.66, sides=12):
+    """(vertices ft FRD about the CG, triangles): a cone-nosed cylinder with four tail fins in a cross
+    (the pitch pair along y, the yaw pair along z); the defaults are about the project rocket's size."""
+    r = diameter_ft / 2.0
+    x_nose, x_shoulder, x_tail = cg_from_nose_ft, cg_from_nose_ft - nose_ft, cg_from_nose_ft - length_ft
+    ang = np.linspace(0.0, 2 * np.pi, sides, endpoint=False)
+    ring = np.column_stack([np.cos(ang) * r, np.sin(ang) * r])
+    v = [[x_nose, 0.0, 0.0]]
+    v += [[x_shoulder, y, z] for y, z in ring]                 # 1 .. sides
+    v += [[x_tail, y, z] for y, z in ring]                     # sides+1 .. 2 sides
+    v.append([x_tail, 0.0, 0.0])                               # base centre
+    tris = []
+    for i in range(sides):
+        j = (i + 1) % sides
+        tris.append([0, 1 + i, 1 + j])                                       # nose cone
+        tris += [[1 + i, 1 + sides + i, 1 + j], [1 + j, 1 + sides + i, 1 + sides + j]]  # body
+        tris.append([2 * sides + 1, 1 + sides + j, 1 + sides + i])          # base
+    for dy, dz in ((1, 0), (0, 1), (-1, 0), (0, -1)):
+        k = len(v)
+        v += [[x_tail, dy * r, dz * r], [x_tail + fin_root_ft, dy * r, dz * r],
+              [x_tail + fin_tip_ft, dy * (r + fin_span_ft), dz * (r + fin_span_ft)],
+              [x_tail, dy * (r + fin_span_ft), dz * (r + fin_span_ft)]]
+        tris += [[k, k + 1, k + 2], [k, k + 2, k + 3]]
+    return np.array(v, dtype=np.float32), np.array(tris, dtype=np.uint32)
+
+
+def vehicle_mesh(vehicle: str = ""):
+    """(vertices, triangles, body-axis arrow length ft) for a vehicle name: a rocket body or the arrow wing."""
+    if "rocket" in str(vehicle).lower():
+        return (*rocket_mesh(), 4.0)
+    return (*arrow_wing_mesh(), 60.0)
+
+
 def quaternion_xyzw(phi, theta, psi):
     """Body (FRD) to local (NED) rotation of Euler angles yaw psi, pitch theta, roll phi (rad), as x y z w."""
     cr, sr = np.cos(phi / 2), np.sin(phi / 2)
@@ -55,8 +91,12 @@ def local_ned_ft(lat_rad, lon_rad, h_ft):
     return np.column_stack([(lat_rad - lat0) * r, (lon_rad - lon0) * r * np.cos(lat0), -(h_ft - h0)])
 
 
-def _groups(h: dict) -> dict:
-    """{entity path: values} of every time series we show, from time-history names."""
+def _groups(h: dict, surfaces=None) -> dict:
+    """{entity path: values} of every time series we show, from time-history names.
+
+    ``surfaces``: the vehicle's surface inputs (shown under /surfaces); None: the names in upper case other
+    than PLA* (the HSCT's convention).
+    """
     deg = np.degrees
     series = {}
 
@@ -80,6 +120,12 @@ def _groups(h: dict) -> dict:
     put("/air_data/angles/beta_deg", "beta_rad", deg(1.0))
     put("/air_data/flight_path/gamma_v_deg", "gamma_v_rad", deg(1.0))
     put("/air_data/flight_path/gamma_h_deg", "gamma_h_rad", deg(1.0))
+    put("/mass/mass/mass_slug", "mass_slug")
+    put("/mass/cg/xcg_bs_in", "xcg_bs_in")
+    for name in ("ixx_slugft2", "iyy_slugft2", "izz_slugft2"):
+        put(f"/mass/inertia/{name}", name)
+    for name in surfaces or ():
+        put(f"/surfaces/{name.lower()}_deg", name)
     for key in sorted(h):
         if key in ("nx_g", "ny_g", "nz_g"):
             put(f"/accelerometers/cg/{key}", key)
@@ -89,9 +135,9 @@ def _groups(h: dict) -> dict:
             put(f"/engines/thrust/{key}", key)
         elif key.startswith("pla") and key.endswith("_deg"):
             put(f"/engines/pla/{key}", key)
-        elif key.isupper() and not key.startswith("PLA"):
+        elif surfaces is None and key.isupper() and not key.startswith("PLA"):
             put(f"/surfaces/{key.lower()}_deg", key)
-        elif key.startswith("command.") and key.endswith("_deg"):
+        elif key.startswith("command."):
             put(f"/commands/{key.split('.', 1)[1]}", key)
     return series
 
@@ -115,15 +161,20 @@ def blueprint():
                          ts(origin="/states/position", name="position")),
                 rrb.Tabs(ts(origin="/accelerometers", name="accelerometers [g]")),
                 rrb.Tabs(ts(origin="/engines/thrust", name="thrust per engine [lbf]"),
-                         ts(origin="/engines/pla", name="PLA [deg]")),
+                         ts(origin="/engines/pla", name="engine command (PLA deg, rocket TAU %)")),
+                rrb.Tabs(ts(origin="/mass/mass", name="mass [slug]"), ts(origin="/mass/cg", name="CG [in, body station]"),
+                         ts(origin="/mass/inertia", name="inertias [slug ft^2]")),
                 rrb.Tabs(ts(origin="/surfaces", name="surface positions [deg]"),
-                         ts(origin="/commands", name="commands [deg]"))),
+                         ts(origin="/commands", name="commands [deg; TAU %]"))),
             column_shares=[3, 2]),
         collapse_panels=True)
 
 
-def log_histories(rec, h: dict) -> dict:
-    """Send one run's named arrays (``time_s`` plus time-history names) to a RecordingStream; returns the series sent."""
+def log_histories(rec, h: dict, vehicle: str = "", surfaces=None) -> dict:
+    """Send one run's named arrays (``time_s`` plus time-history names) to a RecordingStream; returns the series sent.
+
+    ``vehicle`` picks the 3D mesh (:func:`vehicle_mesh`), ``surfaces`` the inputs shown as surfaces (see _groups).
+    """
     import rerun as rr
     t = np.asarray(h["time_s"], dtype=float)
     times = rr.TimeColumn(TIMELINE, duration=t)
@@ -133,33 +184,75 @@ def log_histories(rec, h: dict) -> dict:
         quat = quaternion_xyzw(h["phi"], h["theta"], h["psi"])
         rec.send_columns("/world/aircraft", indexes=[times],
                          columns=rr.Transform3D.columns(translation=pos, quaternion=quat))
-        verts, tris = arrow_wing_mesh()
+        verts, tris, axis_ft = vehicle_mesh(vehicle)
         rec.log("/world/aircraft/mesh", rr.Mesh3D(vertex_positions=verts, triangle_indices=tris,
                                                   albedo_factor=[200, 200, 215, 255]), static=True)
-        rec.log("/world/aircraft/body_axes", rr.Arrows3D(vectors=[[60, 0, 0], [0, 60, 0], [0, 0, 60]],
+        rec.log("/world/aircraft/body_axes", rr.Arrows3D(vectors=np.eye(3) * axis_ft,
                                                          colors=[[255, 0, 0], [0, 255, 0], [0, 0, 255]]), static=True)
         rec.log("/world/flight_path", rr.LineStrips3D([pos], radii=1.5, colors=[[255, 170, 0]]), static=True)
-    series = _groups(h)
+    series = _groups(h, surfaces)
     for path, values in series.items():
         rec.send_columns(path, indexes=[times], columns=rr.Scalars.columns(scalars=values))
     return series
 
 
+def vehicle_of(log) -> tuple:
+    """(vehicle name, surface input names or None) of a log, from its VehicleInfo and run metadata."""
+    import json
+    name, inputs = "", None
+    for topic in log.topics_of_type("/VehicleInfo")[:1]:
+        rows = log.decoded(topic)
+        if rows:
+            name, inputs = str(rows[0][1].vehicle), list(rows[0][1].input_names)
+    meta = log.metadata.get("hsct_sim.run", {})
+    name = name or meta.get("vehicle", "")
+    if inputs is None:
+        return name, None
+    engine_inputs = set(json.loads(meta["engine_inputs"])) if meta.get("engine_inputs") else \
+        {n for n in inputs if n.startswith("PLA") or n in ("TAU", "GIMBAL_G1", "GIMBAL_G2")}
+    return name, [n for n in inputs if n not in engine_inputs]
+
+
+def _command_unit_suffixes(log) -> dict:
+    import json
+    meta = log.metadata.get("hsct_sim.run", {})
+    names, units = json.loads(meta.get("input_names", "[]")), json.loads(meta.get("input_units", "[]"))
+    return {n: ("pct" if u == "%" else u) for n, u in zip(names, units)}
+
+
 def histories_for_view(log) -> dict:
-    """Time histories of a log plus its recorded commands ('command.<field>'), for the viewer."""
+    """Time histories of a log plus its recorded commands ('command.<field>'), for the viewer.
+
+    Commands are the SurfaceCommand/ThrottleCommand fields (the HSCT's) or, for other vehicles, the
+    NamedInputs on controls/named ('command.<input>_<unit>', e.g. command.fin1_deg, command.tau_pct).
+    """
     h = log.time_histories()
+    if "time_s" not in h:
+        return h
+    stamps = np.round(np.asarray(h["time_s"]) * 1e9).astype(np.int64)
+
+    def place(rows):
+        return np.minimum(np.searchsorted(stamps, [t for t, _ in rows]), len(stamps) - 1)
     for topic in log.topics_of_type("/SurfaceCommand")[:1] + log.topics_of_type("/ThrottleCommand")[:1]:
         rows = log.decoded(topic)
-        if not rows or "time_s" not in h:
+        if not rows:
             continue
-        stamps = np.round(np.asarray(h["time_s"]) * 1e9).astype(np.int64)
-        idx = np.searchsorted(stamps, [t for t, _ in rows])
-        idx = np.minimum(idx, len(stamps) - 1)
+        idx = place(rows)
         for fld in rows[0][1].__slots__:
             if fld.endswith("_deg"):
                 col = np.full(len(stamps), np.nan)
                 col[idx] = [getattr(m, fld) for _, m in rows]
                 h[f"command.{fld}"] = col
+    named = [t for t in log.topics_of_type("/NamedInputs") if t.endswith("controls/named")]
+    suffix = _command_unit_suffixes(log)
+    for topic in named[:1]:
+        rows = log.decoded(topic)
+        cols = {}
+        for (t, m), i in zip(rows, place(rows)):
+            for name, value in zip(m.names, m.values_deg):
+                cols.setdefault(name, np.full(len(stamps), np.nan))[i] = value
+        for name, col in cols.items():
+            h[f"command.{name.lower()}_{suffix.get(name, 'deg')}"] = col
     return h
 
 
@@ -186,7 +279,8 @@ def log_to_rrd(log_path, rrd_path=None, spawn: bool = False, connect: str | None
         raise ValueError(f"{log_path}: no FlightState messages to show"
                          + (f" ({log.stopped_at})" if log.stopped_at else ""))
     rec = open_stream(rrd_path, spawn, connect)
-    series = log_histories(rec, h)
+    vehicle, surfaces = vehicle_of(log)
+    series = log_histories(rec, h, vehicle, surfaces)
     rec.flush()
     rec.disconnect()
     return log, series
@@ -195,12 +289,14 @@ def log_to_rrd(log_path, rrd_path=None, spawn: bool = False, connect: str | None
 class LiveView:
     """Per-step logging to a viewer for a running simulation: ``view.step(t_s, named values)``."""
 
-    def __init__(self, spawn: bool = True, connect: str | None = None, rrd_path=None):
+    def __init__(self, spawn: bool = True, connect: str | None = None, rrd_path=None, vehicle: str = "",
+                 surfaces=None):
         import rerun as rr
         self._rr = rr
+        self._surfaces = surfaces
         self.rec = open_stream(rrd_path, spawn and rrd_path is None and connect is None, connect)
         self.rec.log("/world", rr.ViewCoordinates.FRD, static=True)
-        verts, tris = arrow_wing_mesh()
+        verts, tris, _ = vehicle_mesh(vehicle)
         self.rec.log("/world/aircraft/mesh", rr.Mesh3D(vertex_positions=verts, triangle_indices=tris), static=True)
         self._origin = None
 
@@ -215,7 +311,7 @@ class LiveView:
                                np.array([h0, values["h"]]))[1]
             q = quaternion_xyzw(np.array([values["phi"]]), np.array([values["theta"]]), np.array([values["psi"]]))[0]
             self.rec.log("/world/aircraft", rr.Transform3D(translation=pos, quaternion=q))
-        for path, v in _groups({k: np.atleast_1d(val) for k, val in values.items()}).items():
+        for path, v in _groups({k: np.atleast_1d(val) for k, val in values.items()}, self._surfaces).items():
             self.rec.log(path, rr.Scalars(float(v[0])))
 
     def close(self):

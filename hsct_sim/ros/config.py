@@ -28,7 +28,7 @@ earth_rotation                  ``scenario`` | true | false (the report's ROTATI
 sensors.<name>                  [bs_in, bl_in, wl_in] accelerometer locations; replaces the scenario's list
 command_timeout_s               simulation s without a valid command before it is reported stale (0.5)
 stop_at_s                       pause when the simulation time reaches this; 0: never (0)
-publish_rate_hz.<topic>         clock, state, accelerometers, engines, imu, odometry, tf, applied:
+publish_rate_hz.<topic>         clock, state, accelerometers, engines, imu, odometry, tf, applied, mass:
                                 publish rate in simulation Hz; 0: every step (0)
 ==============================  =========================================================================
 """
@@ -44,7 +44,7 @@ import yaml
 from ..scenario import Scenario, load_scenario
 from ..config_io import config_dir
 
-TOPICS = ("clock", "state", "accelerometers", "engines", "imu", "odometry", "tf", "applied")
+TOPICS = ("clock", "state", "accelerometers", "engines", "imu", "odometry", "tf", "applied", "mass")
 _SIMPLE = {
     "scenario": str, "initial_condition": str, "integrator": str, "rate_hz": float, "real_time_factor": float,
     "start_paused": bool, "lockstep": bool, "lockstep_timeout_s": float,

@@ -14,7 +14,12 @@ u(t) = clamp( u_base + maneuvers(t - t_engage) + loops(state) )
                    (deg, ft, ft/s), followed by DELEV += Ktheta (theta - theta_ref) plus an integral on
                    the altitude error;
   - Mach hold (autothrottle): PLA1..4 += Kp (M_ref - M) + Ki integral (M_ref - M) dt.
-  References (h_ref, M_ref, theta_trim) are the state at engagement.
+  References (h_ref, M_ref, theta_trim) are the state at engagement.  These four loops drive the
+  Reference H's inputs by name; enabling one on a vehicle without them is an error (:func:`check_loops`).
+* pitch program (optional, any vehicle): theta_cmd(t - t_engage) from a table, flown by
+  delta_e = K_theta (theta - theta_cmd) + K_q q on the inputs its ``elevator`` names
+  (:mod:`hsct_sim.pitch_program`, the one definition the library's scenario runner uses too),
+  read from the ``pitch_program:`` section of the maneuver file (a scenario file has one).
 Signs follow the data: trailing edge down elevator pitches the nose down, trailing edge left rudder
 yaws it left, so positive gains damp.  Commands are clamped to the vehicle's limits (published by
 the dynamics node), so the controller never sends a value the node would reject.
@@ -28,6 +33,7 @@ import numpy as np
 import yaml
 
 from ..maneuvers import InputSchedule, Maneuver
+from ..pitch_program import PitchProgram, clamp
 
 DEG = 180.0 / math.pi
 
@@ -49,11 +55,22 @@ class Loops:
     kp_pla_per_mach: float = 400.0       # PLA deg per unit Mach error
     ki_pla_per_mach_s: float = 80.0      # PLA deg per Mach s
 
+    # The Reference H inputs each loop drives (the controller checks the vehicle has them).
+    INPUTS = {"pitch_damper": ("DELEV", "DSTAB"), "altitude_hold": ("DELEV", "DSTAB"),
+              "yaw_damper": ("DRUD1", "DRUD2", "DRUD3"), "mach_hold": ("PLA1", "PLA2", "PLA3", "PLA4")}
+
+    def check_inputs(self, input_names) -> None:
+        """Raise ValueError if an enabled loop drives none of its inputs on this vehicle (it would do nothing)."""
+        for loop, names in self.INPUTS.items():
+            if getattr(self, loop) and not any(n in input_names for n in names):
+                raise ValueError(f"loops.{loop} drives {', '.join(names)}, which this vehicle does not have "
+                                 f"(inputs {', '.join(input_names)}); fly a pitch_program for a vehicle's own elevator")
+
     @classmethod
     def from_params(cls, params: dict) -> "Loops":
         loops = cls()
         for key, value in params.items():
-            if not hasattr(loops, key):
+            if key not in loops.__dataclass_fields__:
                 raise ValueError(f"unknown loop parameter {key!r}; known: {', '.join(loops.__dataclass_fields__)}")
             default = getattr(loops, key)
             if isinstance(default, bool):
@@ -67,27 +84,46 @@ class Loops:
         return loops
 
 
+def _read(path):
+    with open(path) as f:
+        return yaml.safe_load(f) or {}
+
+
+def load_pitch_program(path, input_names) -> PitchProgram | None:
+    """The ``pitch_program:`` section of a maneuver (or scenario) file, None if it has none or path is empty."""
+    if not path:
+        return None
+    data = _read(path)
+    if not isinstance(data, dict) or data.get("pitch_program") is None:
+        return None
+    return PitchProgram.from_dict(data["pitch_program"], input_names, str(path))
+
+
 def load_maneuvers(path, input_names) -> list:
-    """Maneuvers from a YAML file with a ``maneuvers:`` list (the scenario format); [] if path is empty."""
+    """Maneuvers from a YAML file with a ``maneuvers:`` list (the scenario format); [] if path is empty.
+
+    A maneuver's ``amplitude`` (or ``amplitude_deg``) is in its inputs' unit (deg; % for a rocket's TAU).
+    """
     if not path:
         return []
-    with open(path) as f:
-        data = yaml.safe_load(f) or {}
+    data = _read(path)
     items = data.get("maneuvers") if isinstance(data, dict) else data
     out = []
     for i, mv in enumerate(items or []):
         if not isinstance(mv, dict):
             raise ValueError(f"{path}: maneuvers[{i}] must be a mapping")
-        unknown = set(mv) - {"inputs", "kind", "start_s", "amplitude_deg", "duration_s"}
+        unknown = set(mv) - {"inputs", "kind", "start_s", "amplitude", "amplitude_deg", "duration_s"}
         if unknown:
             raise ValueError(f"{path}: maneuvers[{i}]: unknown keys {sorted(unknown)}")
+        if "amplitude" in mv and "amplitude_deg" in mv:
+            raise ValueError(f"{path}: maneuvers[{i}]: give amplitude or amplitude_deg, not both")
         inputs = mv.get("inputs")
         inputs = (inputs,) if isinstance(inputs, str) else tuple(inputs or ())
         for name in inputs:
             if name not in input_names:
                 raise ValueError(f"{path}: maneuvers[{i}]: unknown input {name!r}; inputs are {input_names}")
         out.append(Maneuver(inputs, str(mv.get("kind")), float(mv.get("start_s", 0.0)),
-                            float(mv.get("amplitude_deg", 0.0)), float(mv.get("duration_s", 1.0))))
+                            float(mv.get("amplitude", mv.get("amplitude_deg", 0.0))), float(mv.get("duration_s", 1.0))))
     return out
 
 
@@ -99,9 +135,11 @@ class ControlLaw:
     input_min: np.ndarray
     input_max: np.ndarray
     loops: Loops = field(default_factory=Loops)
+    pitch_program: PitchProgram | None = None
 
     def __post_init__(self):
         self.input_names = tuple(self.input_names)
+        self.loops.check_inputs(self.input_names)
         self.schedule = InputSchedule(self.input_names, self.u_base, self.maneuvers)
         self._idx = {n: i for i, n in enumerate(self.input_names)}
         self.t_engage = None
@@ -125,7 +163,8 @@ class ControlLaw:
         self._h_int = self._m_int = 0.0
 
     def command(self, t: float, state: dict) -> np.ndarray:
-        """Inputs (deg, model order) for simulation time t and the state (FlightState fields)."""
+        """Inputs (model order, each in its unit: deg, % for TAU) for simulation time t and the state
+        (FlightState fields)."""
         if self.t_engage is None:
             self.engage(t, state)
         dt = max(0.0, t - self._t_last)
@@ -155,4 +194,6 @@ class ControlLaw:
             err_m = self.mach_ref - state["mach"]
             self._m_int += err_m * dt
             u[self._i(["PLA1", "PLA2", "PLA3", "PLA4"])] += lp.kp_pla_per_mach * err_m + lp.ki_pla_per_mach_s * self._m_int
-        return np.minimum(np.maximum(u, self.input_min), self.input_max)
+        if self.pitch_program is not None:
+            u = self.pitch_program.add_to(u, t - self.t_engage, state["theta_rad"], state["q_rps"], self.input_names)
+        return clamp(u, self.input_min, self.input_max)

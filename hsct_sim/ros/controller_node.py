@@ -5,8 +5,10 @@
    ``trim.option: none``, resets the simulation to its initial condition; the trimmed or initial
    inputs are its base;
 3. on every ``state`` message, publishes ``controls/surfaces`` and ``controls/throttle`` stamped with
-   that state's time: base + scripted maneuvers (``maneuver_file``) + the loops enabled under
-   ``loops.*`` (see :mod:`hsct_sim.ros.control_laws`);
+   that state's time (or, for a vehicle whose inputs are not those messages' fields, e.g. the rocket's
+   fins and TAU, one ``controls/named`` NamedInputs with every input): base + scripted maneuvers
+   (``maneuver_file``) + the loops enabled under ``loops.*`` + the file's ``pitch_program`` if it has
+   one (see :mod:`hsct_sim.ros.control_laws`);
 4. exits cleanly ``exit_after_s`` simulation seconds after it engaged (0: runs until stopped).
 
 Parameters (``config/ros/*.yaml``, section ``/hsct/controller``)::
@@ -16,8 +18,9 @@ Parameters (``config/ros/*.yaml``, section ``/hsct/controller``)::
   trim.fixed_inputs.<n>  inputs held during the trim, deg
   trim.limits.<name>     [min, max]
   trim.tolerance.<c>, trim.max_iterations, trim.time_limit_s
-  maneuver_file          YAML with a maneuvers: list; relative paths from the current folder,
-                         then from the hsct_sim config folder                 ("")
+  maneuver_file          YAML with a maneuvers: list and/or a pitch_program: section (a scenario file
+                         has both); relative paths from the current folder, then from the hsct_sim
+                         config folder                                        ("")
   loops.<name>           loop switches and gains (pitch_damper, yaw_damper, altitude_hold, mach_hold, ...)
   exit_after_s           simulation s after engaging to exit; 0: never       (0)
   service_timeout_s      wall s to wait for the dynamics node's services     (30)
@@ -39,12 +42,13 @@ import rclpy  # noqa: E402
 from rclpy.executors import SingleThreadedExecutor  # noqa: E402
 from rclpy.node import Node  # noqa: E402
 
-from hsct_msgs.msg import FlightState, SurfaceCommand, ThrottleCommand, VehicleInfo  # noqa: E402
+from hsct_msgs.msg import FlightState, NamedInputs, SurfaceCommand, ThrottleCommand, VehicleInfo  # noqa: E402
 from hsct_msgs.srv import Reset, Trim  # noqa: E402
 
 from ..config_io import config_dir  # noqa: E402
+from ..recording.messages import named_commands  # noqa: E402
 from . import messages  # noqa: E402
-from .control_laws import ControlLaw, Loops, load_maneuvers  # noqa: E402
+from .control_laws import ControlLaw, Loops, load_maneuvers, load_pitch_program  # noqa: E402
 from .dynamics_node import COMMAND_QOS, LATCHED_QOS, STREAM_QOS  # noqa: E402
 from .shutdown import normal_stop  # noqa: E402
 
@@ -94,6 +98,7 @@ class ControllerNode(Node):
         self.create_subscription(FlightState, "state", self._on_state, STREAM_QOS)
         self.pub_surfaces = self.create_publisher(SurfaceCommand, "controls/surfaces", COMMAND_QOS)
         self.pub_throttle = self.create_publisher(ThrottleCommand, "controls/throttle", COMMAND_QOS)
+        self.pub_named = self.create_publisher(NamedInputs, "controls/named", COMMAND_QOS)
         self.trim_client = self.create_client(Trim, "trim")
         self.reset_client = self.create_client(Reset, "sim/reset")
         self._exec = SingleThreadedExecutor(context=self.context)
@@ -120,6 +125,9 @@ class ControllerNode(Node):
         info = self.info
         names = tuple(info.input_names)
         maneuvers = load_maneuvers(self.maneuver_file, names)
+        self._pitch_program = load_pitch_program(self.maneuver_file, names)
+        self.loops.check_inputs(names)
+        self._named = named_commands(names)
         base = None
         if self.option != "none":
             req = Trim.Request(option=self.option, apply=True)
@@ -162,8 +170,9 @@ class ControllerNode(Node):
         self._base = base
         self.get_logger().info(
             f"engaging: {len(maneuvers)} maneuver(s) from {self.maneuver_file or '(none)'}; loops: "
-            + (", ".join(n for n in ("pitch_damper", "yaw_damper", "altitude_hold", "mach_hold") if getattr(self.loops, n))
-               or "none"))
+            + (", ".join([n for n in ("pitch_damper", "yaw_damper", "altitude_hold", "mach_hold") if getattr(self.loops, n)]
+                         + (["pitch_program"] if self._pitch_program is not None else [])) or "none")
+            + f"; commands on {'controls/named' if self._named else 'controls/surfaces and controls/throttle'}")
         early, self._early_state = self._early_state, None
         if early is not None:
             self._on_state(early)
@@ -191,7 +200,7 @@ class ControllerNode(Node):
             info = self.info
             self.law = ControlLaw(tuple(info.input_names), np.array(self._base, float), self._maneuvers,
                                   np.asarray(info.input_min_deg, float), np.asarray(info.input_max_deg, float),
-                                  self.loops)
+                                  self.loops, self._pitch_program)
             self.t_engage = t
             self.get_logger().info(f"engaged at t = {t:.3f} s")
         state = {f: getattr(msg, f) for f in ("altitude_ft", "mach", "theta_rad", "q_rps", "r_rps", "h_dot_fps")}
@@ -199,9 +208,12 @@ class ControllerNode(Node):
             self.get_logger().error(f"non-finite state at t = {t:.3f} s; not commanding")
             return
         u = self.law.command(t, state)
-        by_name = dict(zip(self.law.input_names, u))
-        self.pub_surfaces.publish(messages.surface_command(t, by_name))
-        self.pub_throttle.publish(messages.throttle_command(t, by_name))
+        if self._named:
+            self.pub_named.publish(messages.named_inputs(t, self.law.input_names, u))
+        else:
+            by_name = dict(zip(self.law.input_names, u))
+            self.pub_surfaces.publish(messages.surface_command(t, by_name))
+            self.pub_throttle.publish(messages.throttle_command(t, by_name))
         self.commands_sent += 1
 
 

@@ -10,6 +10,7 @@ Topics (relative to the node namespace, default ``/hsct``)::
              accelerometers (hsct_msgs/Accelerometers)    engines (hsct_msgs/EngineState)
              imu/cg, imu/<sensor> (sensor_msgs/Imu)       odometry (nav_msgs/Odometry)
              /tf, /tf_static (tf2_msgs/TFMessage)          controls/applied (hsct_msgs/NamedInputs)
+             mass (geometry_msgs/InertiaStamped: mass, CG, inertia now, SI)
              vehicle_info (hsct_msgs/VehicleInfo, transient local)
   subscribes controls/surfaces (hsct_msgs/SurfaceCommand)  controls/throttle (hsct_msgs/ThrottleCommand)
              controls/named (hsct_msgs/NamedInputs)
@@ -39,6 +40,7 @@ import rclpy  # noqa: E402
 from rclpy.executors import SingleThreadedExecutor  # noqa: E402
 from rclpy.node import Node  # noqa: E402
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy  # noqa: E402
+from geometry_msgs.msg import InertiaStamped  # noqa: E402
 from nav_msgs.msg import Odometry  # noqa: E402
 from rosgraph_msgs.msg import Clock  # noqa: E402
 from sensor_msgs.msg import Imu  # noqa: E402
@@ -132,6 +134,7 @@ class DynamicsNode(Node):
         self.pub_tf = self.create_publisher(TFMessage, "/tf", qos)
         self.pub_tf_static = self.create_publisher(TFMessage, "/tf_static", LATCHED_QOS)
         self.pub_applied = self.create_publisher(NamedInputs, "controls/applied", qos)
+        self.pub_mass = self.create_publisher(InertiaStamped, "mass", qos)
         self.pub_info = self.create_publisher(VehicleInfo, "vehicle_info", LATCHED_QOS)
         self.pub_imu = [self.create_publisher(Imu, f"imu/{n}", qos) for n in ("cg",) + tuple(self.scenario.sensor_names)]
 
@@ -173,7 +176,11 @@ class DynamicsNode(Node):
 
     def _publish_latched(self):
         t = self.engine.t
-        self.pub_info.publish(self.factory.vehicle_info(t, self.cfg.lockstep))
+        try:                    # the weight and CG at this (re)start: a rocket's change with the propellant
+            o = messages.outputs_scalar(self.engine.evaluation().outputs)
+        except StepRefused:
+            o = None
+        self.pub_info.publish(self.factory.vehicle_info(t, self.cfg.lockstep, o))
         self.pub_tf_static.publish(self.factory.static_tf(t))
 
     # ---- the loop ----------------------------------------------------------------------------------
@@ -284,7 +291,8 @@ class DynamicsNode(Node):
 
     def _commands_ready(self) -> bool:
         t_need = self.engine.t - 0.5 * self.engine.dt_s
-        return self.surfaces.stamp >= t_need and self.throttle.stamp >= t_need
+        has_engine_inputs = self.model.n_inputs > self.model.n_surfaces      # an unpowered vehicle has no throttle
+        return self.surfaces.stamp >= t_need and (self.throttle.stamp >= t_need or not has_engine_inputs)
 
     def _refuse(self, reason: str):
         self.paused = True
@@ -337,6 +345,8 @@ class DynamicsNode(Node):
             self.pub_engines.publish(f.engines(t, x, u, o))
         if due("applied"):
             self.pub_applied.publish(f.applied(t, u))
+        if due("mass"):
+            self.pub_mass.publish(f.mass(t, o))
         pose = None
         if due("imu") or due("odometry") or due("tf"):
             pose = f._pose(x)

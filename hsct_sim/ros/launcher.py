@@ -32,6 +32,9 @@ READY_LINE = "recorder: ready"    # hsct_sim.ros.recorder_node.READY_LINE (not i
 NODE_MODULES = {"dynamics": "hsct_sim.ros.dynamics_node", "recorder": "hsct_sim.ros.recorder_node",
                 "controller": "hsct_sim.ros.controller_node"}
 START_ORDER = ("dynamics", "recorder", "controller")
+# The recorder writes its files on SIGINT, and with compare_with_library first re-runs the scenario in the
+# library (a 40 s rocket boost at 100 Hz RK4 takes ~20 s): it gets longer before SIGTERM than the others.
+RECORDER_GRACE_S = 120.0
 STOP_ORDER = ("controller", "recorder", "dynamics")
 NAMESPACE = "/hsct"
 
@@ -142,12 +145,13 @@ class Launch:
                     self._say(f"recorder not ready after {self.ready_timeout_s:g} s; starting the controller anyway")
 
     def stop(self, grace_s: float = 15.0) -> None:
-        """SIGINT each running node in stop order, then SIGTERM, then SIGKILL."""
+        """SIGINT each running node in stop order, then SIGTERM, then SIGKILL (the recorder: RECORDER_GRACE_S)."""
         for node in STOP_ORDER:
             proc = self.procs.get(node)
             if proc is None or proc.popen.poll() is not None:
                 continue
-            for sig, wait in ((signal.SIGINT, grace_s), (signal.SIGTERM, 5.0), (signal.SIGKILL, 5.0)):
+            grace = max(grace_s, RECORDER_GRACE_S) if node == "recorder" else grace_s
+            for sig, wait in ((signal.SIGINT, grace), (signal.SIGTERM, 5.0), (signal.SIGKILL, 5.0)):
                 try:
                     proc.popen.send_signal(sig)
                 except ProcessLookupError:

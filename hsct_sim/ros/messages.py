@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 from builtin_interfaces.msg import Time
-from geometry_msgs.msg import TransformStamped
+from geometry_msgs.msg import InertiaStamped, TransformStamped
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Imu
@@ -22,6 +22,8 @@ from hsct_msgs.msg import (AccelerometerReading, Accelerometers, Engine, EngineS
 
 from .. import state as S
 from ..frames import t_bv
+from ..recording import topics as T
+from ..recording.messages import cg_location_in, engine_commands, engine_thrust_limits, mass_fields
 from . import rep103
 
 ODOM, ODOM_NED, BASE_LINK, BASE_LINK_FRD = "odom", "odom_ned", "base_link", "base_link_frd"
@@ -70,6 +72,15 @@ def surface_command(t_s, u_by_name: dict) -> SurfaceCommand:
 
 def throttle_command(t_s, u_by_name: dict) -> ThrottleCommand:
     return _command(ThrottleCommand, THROTTLE_FIELDS, THROTTLE_INPUTS, t_s, u_by_name)
+
+
+def named_inputs(t_s, names, values) -> NamedInputs:
+    """A NamedInputs command (or report) of inputs by name, each in its unit (deg; % for a rocket's TAU)."""
+    msg = NamedInputs()
+    msg.header.stamp = stamp(t_s)
+    msg.names = [str(n) for n in names]
+    msg.values_deg = doubles(values)
+    return msg
 
 
 def command_values(msg) -> tuple[list, list]:
@@ -126,7 +137,7 @@ class MessageFactory:
         msg = Accelerometers()
         msg.header.stamp = stamp(t)
         msg.header.frame_id = BASE_LINK_FRD
-        cg = self.model.mass.cg_bs_bl_wl_in
+        cg = cg_location_in(self.model, o)         # where the CG is now (it moves as a rocket burns)
         msg.cg = AccelerometerReading(name="cg", bs_in=float(cg[0]), bl_in=float(cg[1]), wl_in=float(cg[2]),
                                       nx_g=o["nx_g"], ny_g=o["ny_g"], nz_g=o["nz_g"], gravity_bias_removed=False)
         sensors = []
@@ -144,22 +155,31 @@ class MessageFactory:
         msg.header.frame_id = BASE_LINK_FRD
         eng = self.model.engines
         if eng:
-            tmax, tmin = eng.thrust_limits_lbf(np.array([x[S.H]]), np.array([o["mach"]]), self.model.options.tlimit)
-            pla = np.clip(u[self.n_surfaces:], eng.pla_min_deg, eng.pla_max_deg)
-            msg.engines = [Engine(name=str(n), pla_command_deg=float(pla[i]), pla_filtered_deg=o[f"pla{i + 1}_filtered_deg"],
-                                  net_thrust_lbf=o[f"thrust{i + 1}_lbf"], thrust_max_lbf=float(np.ravel(tmax)[0]),
-                                  thrust_min_lbf=float(np.ravel(tmin)[0]))
+            tmax, tmin = engine_thrust_limits(self.model, x[None, :], [o["mach"]])
+            cmd = engine_commands(self.model, u)
+            msg.engines = [Engine(name=str(n), pla_command_deg=float(cmd[i]), pla_filtered_deg=o[f"pla{i + 1}_filtered_deg"],
+                                  net_thrust_lbf=o[f"thrust{i + 1}_lbf"], thrust_max_lbf=float(tmax[0, i]),
+                                  thrust_min_lbf=float(tmin[0, i]))
                            for i, n in enumerate(self.engine_names)]
         return msg
 
-    def applied(self, t, u) -> NamedInputs:
-        msg = NamedInputs()
+    def mass(self, t, o) -> InertiaStamped:
+        """Mass, CG and inertia now (geometry_msgs/InertiaStamped, SI; see recording.messages.mass_fields)."""
+        msg = InertiaStamped()
         msg.header.stamp = stamp(t)
-        msg.names = list(self.model.input_names)
-        msg.values_deg = doubles(u)
+        msg.header.frame_id = T.STATION_FRAME
+        i = msg.inertia
+        for path, value in mass_fields(self.model, o).items():
+            obj = i.com if path.startswith("inertia.com.") else i
+            setattr(obj, path.rsplit(".", 1)[1], float(value))
         return msg
 
-    def vehicle_info(self, t, lockstep: bool) -> VehicleInfo:
+    def applied(self, t, u) -> NamedInputs:
+        return named_inputs(t, self.model.input_names, u)
+
+    def vehicle_info(self, t, lockstep: bool, o: dict | None = None) -> VehicleInfo:
+        """The vehicle and run; weight and CG those of the outputs ``o`` of the current state if given
+        (the mass at this reset: a rocket's falls as it burns), else the run's initial ones."""
         sc, mdl = self.scenario, self.model
         msg = VehicleInfo()
         msg.header.stamp = stamp(t)
@@ -171,7 +191,9 @@ class MessageFactory:
         msg.sensor_names = list(self.sensor_names)
         locs = mdl.sensors_bs_bl_wl_in.reshape(-1, 3)
         msg.sensor_bs_in, msg.sensor_bl_in, msg.sensor_wl_in = doubles(locs[:, 0]), doubles(locs[:, 1]), doubles(locs[:, 2])
-        msg.weight_lbf, msg.xcg_pmac = float(mdl.mass.weight_lbf), float(mdl.mass.xcg_pmac)
+        o = o or {}
+        msg.weight_lbf = float(o.get("weight_lbf", mdl.mass.weight_lbf))
+        msg.xcg_pmac = float(o.get("xcg_pmac", mdl.mass.xcg_pmac))
         msg.earth_rotation = bool(mdl.earth.omega_effective_rps)
         msg.turbulence, msg.turbulence_seed = bool(sc.dryden), int(sc.turbulence_seed)
         msg.lockstep = bool(lockstep)

@@ -4,8 +4,9 @@ Every message it receives goes straight into an MCAP bag, ``<out_dir>/<scenario>
 (:class:`hsct_sim.recording.Recorder`: CDR as received, the hsct_msgs schemas, chunks flushed at
 least twice a second so a killed run stays readable, the run's configuration as metadata).
 On shutdown (Ctrl-C / SIGINT from ``hsct-sim launch``) it also writes, into ``out_dir``:
-``<scenario>_ros.csv`` (the library's CSV layout: states, applied inputs, outputs by name), a PNG
-of the main responses, a Rerun recording ``<scenario>_ros.rrd`` of the bag, and a summary
+``<scenario>_ros.csv`` (the library's CSV layout: states, applied inputs, outputs by name, with the
+mass properties of the ``mass`` topic), a PNG of the main responses (a boost's for a rocket), a
+Rerun recording ``<scenario>_ros.rrd`` of the bag, and a summary
 (``hsct-sim run``'s); with ``compare_with_library`` it also runs the library's own simulation of
 the scenario and reports the largest difference of every state.
 
@@ -26,9 +27,11 @@ environment.apply_defaults()
 import rclpy  # noqa: E402
 from rclpy.node import Node  # noqa: E402
 
+from geometry_msgs.msg import InertiaStamped  # noqa: E402
 from hsct_msgs.msg import Accelerometers, EngineState, FlightState, NamedInputs, VehicleInfo  # noqa: E402
 
 from ..recording import topics as T  # noqa: E402
+from ..recording.messages import mass_from_fields  # noqa: E402
 from .dynamics_node import LATCHED_QOS, STREAM_QOS  # noqa: E402
 from .shutdown import normal_stop  # noqa: E402
 
@@ -43,7 +46,7 @@ class Recording:
     TimeHistory by stamp (no ROS needed to use one)."""
 
     def __init__(self):
-        self.states, self.applied, self.accels, self.engines = {}, {}, {}, {}
+        self.states, self.applied, self.accels, self.engines, self.mass = {}, {}, {}, {}, {}
         self.info = None
 
     def time_history(self):
@@ -69,6 +72,14 @@ class Recording:
             for i in range(len(eng[0].engines)):
                 outputs[f"thrust{i + 1}_lbf"] = np.array([[e.engines[i].net_thrust_lbf] for e in eng])
                 outputs[f"pla{i + 1}_filtered_deg"] = np.array([[e.engines[i].pla_filtered_deg] for e in eng])
+        if all(k in self.mass for k in keys):
+            ms = [self.mass[k].inertia for k in keys]
+
+            def col(get):
+                return np.array([get(m) for m in ms])
+            props = mass_from_fields(col(lambda m: m.m), tuple(col(lambda m, a=a: getattr(m.com, a)) for a in "xyz"),
+                                     *(col(lambda m, f=f: getattr(m, f)) for f in ("ixx", "iyy", "izz", "ixz")))
+            outputs.update({name: values[:, None] for name, values in props.items()})
         return TimeHistory(t, x, u, outputs, tuple(self.info.state_names), tuple(self.info.state_units),
                            tuple(self.info.input_names), {"source": "ros", "dt_s": self.info.dt_s})
 
@@ -93,6 +104,8 @@ class RecorderNode(Node):
                                  self._logged(T.ACCELEROMETERS, self._by_stamp(self.rec.accels, None)), STREAM_QOS)
         self.create_subscription(EngineState, "engines",
                                  self._logged(T.ENGINES, self._by_stamp(self.rec.engines, None)), STREAM_QOS)
+        self.create_subscription(InertiaStamped, "mass",
+                                 self._logged(T.MASS, self._by_stamp(self.rec.mass, None)), STREAM_QOS)
         self.ready = self._said_ready = False
 
     def _open_bag(self):
@@ -161,14 +174,16 @@ class RecorderNode(Node):
         name = self.scenario_name or self.rec.info.scenario
         if self.bag is not None and self.bag.ok:
             written.append(self._rerun_recording(Path(name).stem, lines))
-        csv = self.out_dir / f"{Path(name).stem}_ros.csv"
-        th.to_csv(csv)
-        written.append(csv)
-        runs = {"ros": th}
         scenario = None
         if self.scenario_name:
             from ..scenario import load_scenario
             scenario = load_scenario(self.scenario_name)
+            if tuple(scenario.model.input_names) == th.input_names:
+                th.input_units = tuple(scenario.model.input_units)       # the CSV header's units (TAU in %)
+        csv = self.out_dir / f"{Path(name).stem}_ros.csv"
+        th.to_csv(csv)
+        written.append(csv)
+        runs = {"ros": th}
         if scenario is not None and self.compare:
             from ..run import run_scenario
             lib = run_scenario(scenario)
@@ -182,12 +197,11 @@ class RecorderNode(Node):
             else:
                 lines.append("library comparison skipped: the recorded times do not start where the scenario does")
         if scenario is not None and all(k in th.outputs for k in ("beta_rad", "nz_g")):
-            from ..plotting import plot_responses
+            from ..plotting import plot_responses, responses_for
             from ..run import summary
             lines.append(summary(scenario, runs))
             png = self.out_dir / f"{Path(name).stem}_ros.png"
-            rudders = tuple(dict.fromkeys(n for m in scenario.maneuvers for n in m.inputs))[:1]
-            plot_responses(runs, png, f"{scenario.description} (ROS 2 nodes)", inputs=rudders)
+            plot_responses(runs, png, f"{scenario.description} (ROS 2 nodes)", **responses_for(scenario, runs))
             written.append(png)
         lines.append("wrote:\n" + "\n".join(f"  {p}" for p in written if p is not None))
         return "\n".join(lines)
