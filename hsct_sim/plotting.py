@@ -9,6 +9,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from .units import to_si  # noqa: E402
+
 # (signal, label, scale to the plotted unit)
 MAIN_RESPONSES = (
     ("beta_rad", "beta [deg]", np.degrees(1.0)),
@@ -28,8 +30,18 @@ BOOST_RESPONSES = (
     ("mach", "Mach", 1.0),
     ("thrust1_lbf", "thrust [lbf]", 1.0),
     ("mass_slug", "mass [slug]", 1.0),
-    ("xcg_bs_in", "CG [in, body station]", 1.0),
+    ("xcg_bs_in", "CG body station [in]", 1.0),
 )
+
+
+def in_si(signals) -> tuple:
+    """The same panels in SI: a label ending in a core unit ``[ft]`` gets the SI unit and its scale."""
+    out = []
+    for name, label, scale in signals:
+        stem, _, unit = label.rstrip("]").rpartition(" [")
+        si_unit, factor = to_si(unit)
+        out.append((name, f"{stem} [{si_unit}]", scale * factor) if stem else (name, label, scale))
+    return tuple(out)
 
 
 def responses_for(scenario, histories=None) -> dict:
@@ -45,6 +57,8 @@ def responses_for(scenario, histories=None) -> dict:
     signals = BOOST_RESPONSES
     if histories:
         signals = tuple(s for s in signals if all(_has(th, s[0]) for th in histories.values()))
+    if scenario.vehicle.display_units == "SI":
+        signals = in_si(signals)
     inputs = tuple(program.elevator)[:1] if program is not None else ()
     inputs += tuple(n for n in scenario.model.input_names[scenario.model.n_surfaces:][:1])
     refs = {}

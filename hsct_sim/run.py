@@ -9,6 +9,7 @@ from .plotting import plot_responses, responses_for
 from .scenario import Scenario, load_scenario
 from .simulation import TimeHistory, simulate
 from .turbulence import DrydenTurbulence
+from .units import shown
 
 
 def run_scenario(scenario: Scenario, method: str | None = None) -> TimeHistory:
@@ -45,27 +46,30 @@ def burnout_index(th, aircraft: int = 0):
 
 
 def summary(scenario: Scenario, runs: dict) -> str:
+    """A screen of results, in SI for a vehicle whose display units are SI."""
     mass = scenario.model.mass
     varies = scenario.model.mass_model.variable
+    si = scenario.vehicle.display_units == "SI"
+    q = lambda value, unit: "{:,.6g} {}".format(*shown(value, unit, si))   # noqa: E731
     lines = [f"{scenario.name}: {scenario.description}",
-             f"vehicle {scenario.vehicle.name}, mass {mass.weight_lbf:,.0f} lbf at "
+             f"vehicle {scenario.vehicle.name}, mass {q(mass.weight_lbf, 'lbf')} at "
              f"{mass.xcg_pmac:.3f} %MAC, {scenario.duration_s:g} s at {1 / scenario.dt_s:g} Hz" if not varies else
-             f"vehicle {scenario.vehicle.name}, launch mass {mass.mass_slug:.4f} slug ({mass.weight_lbf:,.1f} lbf), "
-             f"dry {scenario.model.mass_model.dry_mass_slug:.4f} slug, CG at body station {mass.xcg_bs_in:.2f} in, "
+             f"vehicle {scenario.vehicle.name}, launch mass {q(mass.mass_slug, 'slug')}, "
+             f"dry {q(scenario.model.mass_model.dry_mass_slug, 'slug')}, CG at body station {q(mass.xcg_bs_in, 'in')}, "
              f"{scenario.duration_s:g} s at {1 / scenario.dt_s:g} Hz"]
     if scenario.maneuvers or scenario.pitch_program is None:
         lines += _lateral_table(scenario, runs)
     if scenario.pitch_program is not None:
         lines += _pitch_program_table(scenario, runs)
     if varies:
-        lines += _boost_table(runs)
+        lines += _boost_table(runs, si)
     th = next(iter(runs.values()))
     clamped = th.meta.get("table_lookups_clamped")
     if clamped:
         lines.append("")
         lines.append(f"warning: data tables were evaluated outside their grids (edge values held): {clamped}")
     lines.append("")
-    lines.append(f"final state ({next(iter(runs))}): h {th['h'][-1, 0]:.1f} ft, VT {th['vt_fps'][-1, 0]:.2f} ft/s, "
+    lines.append(f"final state ({next(iter(runs))}): h {q(th['h'][-1, 0], 'ft')}, VT {q(th['vt_fps'][-1, 0], 'ft/s')}, "
                  f"Mach {th['mach'][-1, 0]:.4f}, psi {np.degrees(th['psi'][-1, 0]):.3f} deg")
     return "\n".join(lines)
 
@@ -86,17 +90,19 @@ def _pitch_program_table(scenario, runs) -> list:
     return lines
 
 
-def _boost_table(runs) -> list:
-    lines = ["", "mass and thrust (slug, lbf, s, ft)",
+def _boost_table(runs, si: bool = False) -> list:
+    units = [shown(1.0, u, si)[1] for u in ("slug", "lbf", "ft")]
+    lines = ["", f"mass and thrust ({units[0]}, {units[1]}, s, {units[2]})",
              f"{'run':>8} {'mass 0':>8} {'burnout':>8} {'mass bo':>8} {'mass end':>8} {'thrust 0':>9} "
              f"{'thrust max':>10} {'h max':>12} {'Mach max':>8}"]
     for label, th in runs.items():
-        m = th["mass_slug"][:, 0]
-        f = th["thrust1_lbf"][:, 0]
+        m = shown(th["mass_slug"][:, 0], "slug", si)[0]
+        f = shown(th["thrust1_lbf"][:, 0], "lbf", si)[0]
+        h = shown(th["h"][:, 0], "ft", si)[0]
         bo = burnout_index(th)
         t_bo, m_bo = (th.time_s[bo], m[bo]) if bo is not None else (float("nan"), float("nan"))
         lines.append(f"{label:>8} {m[0]:8.4f} {t_bo:8.2f} {m_bo:8.4f} {m[-1]:8.4f} {f[0]:9.2f} {f.max():10.2f} "
-                     f"{th['h'][:, 0].max():12.1f} {th['mach'][:, 0].max():8.4f}")
+                     f"{h.max():12.1f} {th['mach'][:, 0].max():8.4f}")
     return lines
 
 
@@ -136,7 +142,7 @@ def run_and_report(scenario_name: str, out_dir, methods=None, rerun: str | None 
     written, notes = [], []
     for m, th in runs.items():
         csv = out / f"{scenario.name}_{m}.csv"
-        th.to_csv(csv)
+        th.to_csv(csv, si=scenario.vehicle.display_units == "SI")
         written.append(csv)
         bag = out / f"{scenario.name}_{m}_bag"
         rec = record_time_history(th, scenario, bag, commands=True, clock=True, on_error=notes.append)

@@ -7,7 +7,7 @@ import numpy as np
 
 from .integrators import get_stepper
 from .model import AircraftModel
-from .units import unit_of_name
+from .units import shown, si_name, unit_of_name
 
 
 class SimulationError(RuntimeError):
@@ -39,20 +39,21 @@ class TimeHistory:
         raise KeyError(f"no signal {name!r}; have states {self.state_names}, inputs {self.input_names}, "
                        f"outputs {sorted(self.outputs)}")
 
-    def columns(self, aircraft: int = 0):
-        """(name, unit, values) for every signal of one aircraft, in a stable order."""
+    def columns(self, aircraft: int = 0, si: bool = False):
+        """(name, unit, values) for every signal of one aircraft, in a stable order; ``si``: in SI units,
+        outputs renamed after their SI unit (``vt_fps`` -> ``vt_mps``)."""
         yield "time", "s", self.time_s
         for i, (n, un) in enumerate(zip(self.state_names, self.state_units)):
-            yield n, un, self.states[:, aircraft, i]
+            yield (n,) + shown(self.states[:, aircraft, i], un, si)[::-1]
         units = self.input_units or ("deg",) * len(self.input_names)
         for i, (n, un) in enumerate(zip(self.input_names, units)):
             yield n, un, self.inputs[:, aircraft, i]
         for n in sorted(self.outputs):
-            yield n, unit_of_name(n), self.outputs[n][:, aircraft]
+            yield (si_name(n) if si else n,) + shown(self.outputs[n][:, aircraft], unit_of_name(n), si)[::-1]
 
-    def to_csv(self, path, aircraft: int = 0) -> None:
-        """CSV with one header row 'name [unit]'."""
-        cols = list(self.columns(aircraft))
+    def to_csv(self, path, aircraft: int = 0, si: bool = False) -> None:
+        """CSV with one header row 'name [unit]' (SI units with ``si``)."""
+        cols = list(self.columns(aircraft, si))
         header = ",".join(f"{n} [{u}]" for n, u, _ in cols)
         np.savetxt(path, np.column_stack([c for _, _, c in cols]), delimiter=",", header=header, comments="",
                    fmt="%.10g")

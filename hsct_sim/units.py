@@ -34,7 +34,15 @@ TO_SI = {
 
 # data-file key suffix (English) -> SI suffixes a data file may use instead
 KEY_SUFFIX_SI = {"ft": ("m",), "in": ("m",), "ft2": ("m2",), "fps": ("mps", "Nspkg"), "fps2": ("mps2",),
-                 "lbf": ("N",), "ftlbf": ("Nm",), "slug": ("kg",), "slugft2": ("kgm2",), "psf": ("Pa",), "slugft3": ("kgm3",)}
+                 "lbf": ("N",), "ftlbf": ("Nm",), "slug": ("kg",), "slugft2": ("kgm2",), "psf": ("Pa",), "slugft3": ("kgm3",), "R": ("K",)}
+
+
+def shown(value, unit: str, si: bool) -> tuple:
+    """(value, unit) as a person reads it: in SI when ``si``, else as computed."""
+    if not si:
+        return value, unit
+    si_unit, factor = to_si(unit)
+    return value * factor, si_unit
 
 
 def si_name(name: str) -> str:

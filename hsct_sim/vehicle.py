@@ -11,6 +11,7 @@ either a path (relative to the vehicle file) or an inline mapping::
     engines: ../refh/engine.yaml                           # or omit: no engines
     mass: ../refh/mass.yaml
     earth: ../refh/earth.yaml
+    units: english                                         # or SI: CSV files, plots, summaries in SI
 
 An aerodynamic component is anything with ``surface_names`` and
 ``coefficients(AeroInputs, rigid) -> AeroCoefficients``; :data:`AERO_MODELS`
@@ -111,6 +112,7 @@ class Vehicle:
     files: list = field(default_factory=list)
     gearing_file: Path | None = None     # optional trim-parameter gearing (hsct_sim.gearing)
     dry_mass_set: str | None = None      # the mass set without propellant: mass follows the engines' propellant
+    display_units: str = "english"       # "english" | "SI": the units of the vehicle's CSV files, plots and summaries
 
     @property
     def surface_names(self) -> tuple:
@@ -142,7 +144,11 @@ def load_vehicle(name_or_path) -> Vehicle:
     path = config_file(name_or_path, "vehicles", "vehicle")
     src = str(path)
     data = load_yaml(path)
-    check_keys(data, {"name", "description", "provenance", "geometry", "aero", "engines", "mass", "earth", "gearing"}, src)
+    check_keys(data, {"name", "description", "provenance", "geometry", "aero", "engines", "mass", "earth", "gearing",
+                      "units"}, src)
+    units = data.get("units", "english")
+    if units not in ("english", "SI"):
+        raise DataFileError(src, "units", f"must be 'english' or 'SI', got {units!r}")
     require(data, "provenance", src)
     base = path.parent
     files = [path]
@@ -171,4 +177,4 @@ def load_vehicle(name_or_path) -> Vehicle:
         gearing_file = base / str(data["gearing"])
         files.append(gearing_file)
     return Vehicle(str(data.get("name", path.stem)), str(data.get("description", "")), geometry, aero, engines,
-                   mass_sets, earth, path, files, gearing_file, dry_mass_set)
+                   mass_sets, earth, path, files, gearing_file, dry_mass_set, units)

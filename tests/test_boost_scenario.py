@@ -292,3 +292,21 @@ def test_hsct_loops_refuse_a_vehicle_without_their_inputs():
     with pytest.raises(ValueError, match="loops.pitch_damper drives DELEV"):
         ControlLaw(m.input_names, s.u0, [], m.input_min, m.input_max, Loops(pitch_damper=True))
     ControlLaw(m.input_names, s.u0, [], m.input_min, m.input_max, Loops(), s.pitch_program)   # the program is fine
+
+
+def test_an_si_vehicle_writes_its_csv_in_si(boost, tmp_path):
+    """The rocket's vehicle file asks for SI: the same run, in m, kg and N, and renamed after the SI unit."""
+    from hsct_sim.units import FT_M, LBF_N, SLUG_KG
+    s, th = boost
+    assert s.vehicle.display_units == "SI"
+    csv = tmp_path / "si.csv"
+    th.to_csv(csv, si=True)
+    header = [h.split(" [")[0] for h in csv.read_text().splitlines()[0].split(",")]
+    units = [h.split(" [")[1].rstrip("]") for h in csv.read_text().splitlines()[0].split(",")]
+    data = np.loadtxt(csv, delimiter=",", skiprows=1)
+    for name, unit, english, factor in (("h", "m", "h", FT_M), ("u", "m/s", "u", FT_M), ("m_prop", "kg", "m_prop", SLUG_KG),
+                                        ("thrust1_N", "N", "thrust1_lbf", LBF_N), ("mass_kg", "kg", "mass_slug", SLUG_KG)):
+        k = header.index(name)
+        assert units[k] == unit
+        np.testing.assert_allclose(data[:, k], th[english][:, 0] * factor, rtol=1e-9, atol=1e-9)
+    assert data[0, header.index("mass_kg")] == pytest.approx(100.0, rel=1e-9)      # the launch set, as its file says

@@ -181,7 +181,7 @@ class RecorderNode(Node):
             if tuple(scenario.model.input_names) == th.input_names:
                 th.input_units = tuple(scenario.model.input_units)       # the CSV header's units (TAU in %)
         csv = self.out_dir / f"{Path(name).stem}_ros.csv"
-        th.to_csv(csv)
+        th.to_csv(csv, si=scenario is not None and scenario.vehicle.display_units == "SI")
         written.append(csv)
         runs = {"ros": th}
         if scenario is not None and self.compare:

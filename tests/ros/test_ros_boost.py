@@ -61,10 +61,13 @@ def test_boost_through_the_nodes_equals_the_library_and_logs_the_mass(tmp_path, 
     # At the last sample the node has stopped and holds the command of the step before (the controller sends
     # none for a state it will not see integrated), where the library records what the law would command:
     # inputs, and the outputs that depend on them, are compared up to that sample; the states everywhere.
-    for name in s.model.state_names + ("alpha_rad", "mach", "thrust1_lbf", "mass_slug"):
-        assert np.allclose(data[:, header.index(name)], lib[name][:, 0], rtol=1e-9, atol=1e-12), name   # CSV: 10 digits
+    # The rocket's CSV is in SI (its vehicle file's units): compare with the library's own SI columns.
+    ref = {n: v for n, _, v in lib.columns(0, si=True)}
+    assert "h [m]" in csv.read_text().splitlines()[0] and "thrust1_N" in header
+    for name in s.model.state_names + ("alpha_rad", "mach", "thrust1_N", "mass_kg"):
+        assert np.allclose(data[:, header.index(name)], ref[name], rtol=1e-9, atol=1e-12), name   # CSV: 10 digits
     for name in s.model.input_names + ("nz_g",):          # (FlightState's rates use the held inputs, see dynamics_node)
-        assert np.allclose(data[:-1, header.index(name)], lib[name][:-1, 0], rtol=1e-9, atol=1e-12), name
+        assert np.allclose(data[:-1, header.index(name)], ref[name][:-1], rtol=1e-9, atol=1e-12), name
     # the bag, read back: mass falling to the dry mass, thrust to zero at burnout, fins moved by the program
     from hsct_sim.recording import read_log, reproduce, time_histories
     from hsct_sim.recording import topics as T
