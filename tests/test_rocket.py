@@ -254,3 +254,29 @@ def test_aero_data_for_another_rocket_is_refused(vehicle, tmp_path):
     bad.write_text(yaml.safe_dump(data))
     with pytest.raises(DataFileError, match="fin_mixing.roll"):
         RocketAero.from_file(bad, vehicle.geometry)
+
+
+def test_table1_is_what_the_core_applies(vehicle):
+    """The paper's table 1 from the data equals the forces the core assembles (body -> stability -> body axes)
+    for a rocket whose CG sits at the moment reference, at Mach 0.6 and 1.5, alpha 4 deg."""
+    geo = vehicle.geometry
+    mp = mass_properties(vehicle.mass_sets, vehicle.geometry, vehicle.earth.g0_fps2, vehicle.dry_mass_set, autocg=False,
+                         xcg_pmac=(geo.arc_bs_in - geo.lemac_bs_in) / (geo.cbar_ft * 12.0) * 100.0, zcg_wl_in=0.0)
+    m = AircraftModel(vehicle, mp)
+    assert np.asarray(mp.r_arc_ft) == pytest.approx([0.0, 0.0, 0.0], abs=1e-12)
+    for mach in (0.6, 1.5):
+        vt = mach * atmosphere(H_FT).speed_of_sound_fps
+        a = np.radians(np.array([4.0, 4.5, 3.5]))
+        x = np.zeros((3, m.n_states))
+        x[:, S.U], x[:, S.W], x[:, S.H] = vt * np.cos(a), vt * np.sin(a), H_FT
+        o = m.evaluate(x, np.zeros((3, m.n_inputs))).outputs                 # burnt out: power-off axial force
+        qs = o["qbar_psf"] * geo.s_ft2
+        t1 = vehicle.aero.table1(o["mach"][0], 4.0, powered=False)
+        assert -o["fz_aero_lbf"][0] / qs[0] == pytest.approx(t1["CN"], rel=1e-9)
+        assert -o["fx_aero_lbf"][0] / qs[0] == pytest.approx(t1["CA"], rel=1e-9)
+        assert o["my_aero_ftlbf"][0] / (qs[0] * geo.cbar_ft) == pytest.approx(t1["CM"], rel=1e-9)
+        assert o["CL"][0] == pytest.approx(t1["CL"], rel=1e-9) and o["CD"][0] == pytest.approx(t1["CD"], rel=1e-9)
+        cn = -o["fz_aero_lbf"] / qs
+        assert (cn[1] - cn[2]) / np.radians(1.0) == pytest.approx(t1["CN_alpha"], rel=2e-3)
+        assert t1["Xcp"] == pytest.approx(-t1["CM"] / t1["CN"]) and t1["Xcp"] > 0       # CP aft of the reference
+        assert t1["Cn_beta"] == -t1["CM_alpha"] and t1["CY_r"] == t1["CN_q"]               # cruciform symmetry
