@@ -39,7 +39,7 @@ from .tables import DataFileError, Table, TableStack
 FORMAT = "hsct_sim rocket aero 1"
 ALPHA_TABLES = ("CN", "CA", "CA_power_off", "CM")                 # over (mach, alpha_deg)
 MACH_TABLES = ("CN_q", "CM_q", "CN_alphadot", "CM_alphadot", "Cl_p",
-               "CN_delta", "CM_delta", "Cl_delta", "CA_delta2")  # over mach
+               "CN_delta", "CM_delta", "Cl_delta", "CA_delta2", "CA_alpha_delta")  # over mach
 # The paper's table 1, in its order (derived from the tables above; pitch plane).
 TABLE1 = ("CN", "CL", "CM", "Xcp", "CA", "CD", "CY", "Cn", "Cl", "CN_alpha", "CM_alpha", "CY_beta", "Cn_beta",
           "CM_q", "CN_q", "CA_q", "CM_alphadot", "CN_alphadot", "Cl_p", "Cn_p", "CY_p", "Cl_r", "CY_r", "Cn_r")
@@ -80,8 +80,12 @@ class RocketAero:
         # C_N/sin(alpha_t) and C_M/sin(alpha_t) stay finite as alpha_t -> 0 (the slopes).
         n_ratio = col["CN"] / np.maximum(s_hat, _FLOOR)
         m_ratio = col["CM"] / np.maximum(s_hat, _FLOOR)
+        # CA_delta2 is per rad^2 of a pair's deflection (two fins); a roll deflection moves all four.  Each pair
+        # also sees the body's incidence in its own plane (alpha for the pitch pair, -beta for the yaw pair).
+        induced = (col["CA_delta2"] * (d_pitch ** 2 + d_yaw ** 2 + 2.0 * d_roll ** 2)
+                   + col["CA_alpha_delta"] * (np.arctan2(w_hat, u_hat) * d_pitch + np.arctan2(-v_hat, u_hat) * d_yaw))
         return {
-            "CX": -(ca + col["CA_delta2"] * (d_pitch ** 2 + d_yaw ** 2 + d_roll ** 2)),
+            "CX": -(ca + induced),
             "CY": -n_ratio * v_hat + col["CN_delta"] * d_yaw + col["CN_q"] * r_hat,
             "CZ": -n_ratio * w_hat - col["CN_delta"] * d_pitch - col["CN_q"] * q_hat,
             "Cl": col["Cl_delta"] * d_roll + col["Cl_p"] * p_hat,                             # (12)

@@ -20,7 +20,7 @@ from hsct_sim.trim import TrimRequest, trim
 from hsct_sim.units import FT_M, G0_MPS2, LBF_N, SLUG_KG
 from hsct_sim.vehicle import load_vehicle
 
-VT_FPS, H_FT = 850.0, 3000.0 / FT_M      # about Mach 0.78 at 3 km
+VT_FPS, H_FT = 300.0 / FT_M, 1000.0 / FT_M      # about Mach 0.89 at 1 km
 
 
 @pytest.fixture(scope="module")

@@ -14,7 +14,7 @@ from hsct_sim.trim import TrimRequest, trim
 from hsct_sim.units import FT_M
 from hsct_sim.vehicle import load_vehicle
 
-VT_FPS, H_FT = 850.0, 3000.0 / FT_M
+VT_FPS, H_FT = 300.0 / FT_M, 1000.0 / FT_M      # about Mach 0.89 at 1 km
 
 
 @pytest.fixture(scope="module")
@@ -25,10 +25,10 @@ def model():
 
 @pytest.fixture(scope="module")
 def trims(model):
-    return {beta: jacobian_trim(model, VT_FPS, H_FT, beta_deg=beta) for beta in (0.0, 3.0)}
+    return {beta: jacobian_trim(model, VT_FPS, H_FT, beta_deg=beta) for beta in (0.0, 2.0)}
 
 
-@pytest.mark.parametrize("beta", [0.0, 3.0])
+@pytest.mark.parametrize("beta", [0.0, 2.0])
 def test_paper_trim_agrees_with_the_general_trim(model, trims, beta):
     paper = trims[beta]
     assert paper.converged, paper.message
@@ -40,7 +40,7 @@ def test_paper_trim_agrees_with_the_general_trim(model, trims, beta):
     option = "straight_level" if beta == 0.0 else "beta"
     if beta:
         targets["beta_deg"] = beta
-    general = trim(model, TrimRequest(option, targets))
+    general = trim(model, TrimRequest(option, targets, tolerance={"vt_dot_fps2": 1e-7}))
     assert general.converged, general.message
     rigid = list(range(S.N_RIGID))
     scale = np.maximum(np.abs(general.x[rigid]), 1.0)
@@ -52,10 +52,20 @@ def test_paper_trim_agrees_with_the_general_trim(model, trims, beta):
     assert paper.jacobians["longitudinal"].shape == (7, 3) and paper.jacobians["lateral"].shape == (7, 4)
 
 
+def test_strong_coupling_needs_the_coupled_newton_step(model):
+    """At 3 deg sideslip (a 46 deg bank) the planes couple so strongly that alternating plane steps diverge;
+    Newton on both planes at once still converges quadratically, as the module says."""
+    alternating = jacobian_trim(model, VT_FPS, H_FT, beta_deg=3.0, max_iterations=60)
+    coupled = jacobian_trim(model, VT_FPS, H_FT, beta_deg=3.0, coupled=True)
+    assert not alternating.converged and "not converged" in alternating.message
+    assert coupled.converged and coupled.iterations <= 6
+    assert 40.0 < np.degrees(coupled.x[S.PHI]) < 50.0                       # a steep bank balances the side force
+
+
 def test_paper_trim_for_a_given_alpha_solves_the_speed(model, trims):
     """With an alpha target the speed is the fourth longitudinal control: the level trim's own alpha gives its speed."""
     alpha_deg = np.degrees(trims[0.0].objectives["alpha"])
-    res = jacobian_trim(model, 800.0, H_FT, alpha_deg=alpha_deg)
+    res = jacobian_trim(model, 0.95 * VT_FPS, H_FT, alpha_deg=alpha_deg)
     assert res.converged, res.message
     assert res.controls["vt_fps"] == pytest.approx(VT_FPS, rel=1e-6)
 
@@ -83,10 +93,10 @@ def test_decoupled_models_are_the_full_model_in_symmetric_flight(model, trims):
 
 
 def test_coupling_in_a_sideslip_trim_is_reported_and_is_the_bank_kinematics(model, trims):
-    """Trimmed at 3 deg sideslip the rocket banks; then theta_dot = q cos(phi) - r sin(phi) couples r into pitch."""
-    pm = paper_models(model, trims[3.0].x, trims[3.0].u)
+    """Trimmed at 2 deg sideslip the rocket banks; then theta_dot = q cos(phi) - r sin(phi) couples r into pitch."""
+    pm = paper_models(model, trims[2.0].x, trims[2.0].u)
     c = coupling(pm)
-    phi = trims[3.0].x[S.PHI]
+    phi = trims[2.0].x[S.PHI]
     assert abs(phi) > np.radians(1.0)
     full = pm.full.select(states=("u", "v", "w", "p", "q", "r", "phi", "theta", "psi"))
     i_theta, i_r = full.state_names.index("theta"), full.state_names.index("r")

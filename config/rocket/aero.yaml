@@ -232,9 +232,17 @@ tables:
     provenance: 'Axial-force increase per rad^2 of effective deflection (induced drag of the deflected panels, no leading-edge
       suction): a deflected panel''s normal force tilts with the panel, dCA = CN_panel sin(delta) ~ CNa_panel K_f (S_fin/S)
       delta^2; tabulated for the two panels of the pitch (or yaw) pair, i.e. per rad^2 of delta_eta or delta_zeta (= CN_delta).
-      A roll deflection moves four panels (twice this per rad^2), and a panel already at alpha adds the cross term CA_delta2
-      (K_T(B)/K_f) alpha delta, which in a trim (delta ~ -alpha) cancels most of the delta^2 term.'
+      A roll deflection moves four panels (twice this per rad^2); a panel already at alpha adds the cross term CA_alpha_delta.'
     units: 1/rad^2
     axes:
       mach: [0.1, 0.4, 0.6, 0.8, 0.9, 0.95, 1.05, 1.1, 1.2, 1.5, 2.0, 2.5, 3.0]
     values: [12.961, 13.352, 13.95, 14.984, 15.778, 16.286, 16.96, 17.116, 17.518, 16.036, 10.351, 7.8248, 6.3388]
+  CA_alpha_delta:
+    provenance: 'Axial-force increase per rad of a pair''s incidence (the body''s angle of attack in that pair''s plane)
+      times rad of its effective deflection: the pair''s normal force from the body''s alpha, CNa_panel K_T(B) alpha, tilted
+      by delta: CA_delta2 K_T(B)/K_f with K_T(B) = 1.2500 (Barrowman). In a trim (delta ~ -alpha) it cancels most of the
+      delta^2 term.'
+    units: 1/rad^2
+    axes:
+      mach: [0.1, 0.4, 0.6, 0.8, 0.9, 0.95, 1.05, 1.1, 1.2, 1.5, 2.0, 2.5, 3.0]
+    values: [17.258, 17.779, 18.575, 19.952, 21.009, 21.685, 22.583, 22.791, 23.326, 21.353, 13.783, 10.419, 8.4405]

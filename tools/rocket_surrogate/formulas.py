@@ -276,6 +276,12 @@ def cn_delta(mach):
     return 2 * fin_slope(mach) * FIN["area"] / S_REF * k_roll_forcing()
 
 
+def ca_alpha_delta(mach):
+    """Axial force per rad of pair incidence times rad of its deflection: the deflected pair's normal force
+    from the body's angle of attack (K_T(B) alpha) tilted by delta, CA_delta2 (K_T(B)/K_f)."""
+    return ca_delta2(mach) * k_tb() / k_roll_forcing()
+
+
 def cm_delta(mach):
     return -cn_delta(mach) * (fin_cp_x(mach) - X_REF) / D
 

@@ -150,9 +150,13 @@ def aero_doc():
                         "panels, no leading-edge suction): a deflected panel's normal force tilts with the panel, "
                         "dCA = CN_panel sin(delta) ~ CNa_panel K_f (S_fin/S) delta^2; tabulated for the two panels "
                         "of the pitch (or yaw) pair, i.e. per rad^2 of delta_eta or delta_zeta (= CN_delta). A "
-                        "roll deflection moves four panels (twice this per rad^2), and a panel already at alpha adds "
-                        "the cross term CA_delta2 (K_T(B)/K_f) alpha delta, which in a trim (delta ~ -alpha) cancels "
-                        "most of the delta^2 term.", "1/rad^2", f.ca_delta2(M)),
+                        "roll deflection moves four panels (twice this per rad^2); a panel already at alpha adds "
+                        "the cross term CA_alpha_delta.", "1/rad^2", f.ca_delta2(M)),
+        "CA_alpha_delta": t1("Axial-force increase per rad of a pair's incidence (the body's angle of attack in "
+                             "that pair's plane) times rad of its effective deflection: the pair's normal force "
+                             "from the body's alpha, CNa_panel K_T(B) alpha, tilted by delta: CA_delta2 K_T(B)/K_f "
+                             f"with K_T(B) = {f.k_tb():.4f} (Barrowman). In a trim (delta ~ -alpha) it cancels most "
+                             "of the delta^2 term.", "1/rad^2", f.ca_alpha_delta(M)),
     }
     return {
         "format": "hsct_sim rocket aero 1",
