@@ -56,6 +56,22 @@ class PaperModels:
     longitudinal: LinearModel  # (33)
     pitch: LinearModel         # (34): inputs (eta, alpha_w), output theta
 
+    def to_si(self) -> "PaperModels":
+        """All four models in SI units (the paper's)."""
+        return PaperModels(*(m.to_si() for m in (self.full, self.lateral, self.longitudinal, self.pitch)))
+
+    def derivatives(self) -> dict:
+        """The entries of (31) and (33) by the paper's names (y_v, l_p, n_r, ..., x_u, z_w, m_q, ..., z_eta, m_tau):
+        dimensional stability and control derivatives in the models' units."""
+        out = {}
+        for lm, rows, cols in ((self.lateral, "yln", LATERAL_STATES + LATERAL_INPUTS),
+                               (self.longitudinal, "xzm", LONGITUDINAL_STATES + LONGITUDINAL_INPUTS)):
+            ab = np.hstack([lm.A, lm.B])
+            for i, row in enumerate(rows):
+                for j, col in enumerate(cols):
+                    out[f"{row}_{col}"] = float(ab[i, j])
+        return out
+
     @property
     def G(self) -> np.ndarray:
         """The disturbance matrix of (34): the pitch model's alpha_w column (rad/s / rad, 1/s^2, ft/s^2 per rad)."""

@@ -11,7 +11,7 @@ from hsct_sim.mass import mass_properties
 from hsct_sim.model import AircraftModel
 from hsct_sim.simulation import simulate
 from hsct_sim.trim import TrimRequest, trim
-from hsct_sim.units import FT_M
+from hsct_sim.units import FT_M, LBF_N, SLUG_KG
 from hsct_sim.vehicle import load_vehicle
 
 VT_FPS, H_FT = 300.0 / FT_M, 1000.0 / FT_M      # about Mach 0.89 at 1 km
@@ -169,3 +169,30 @@ def test_thrust_command_enters_33_with_the_motors_static_gain(model, trims):
     lag_root = -1.0 / model.engines.lag_s                                  # what the residualisation removed
     assert np.min(np.abs(np.linalg.eigvals(full.A) - lag_root)) < 1e-6 * abs(lag_root)
     assert np.min(np.abs(np.linalg.eigvals(pm.full.A) - lag_root)) > 1e-2
+
+
+def test_named_derivatives_of_31_and_33_in_si(model, trims):
+    """The paper's entries, in SI: gravity and kinematic terms exactly, and the cruciform symmetry of the controls."""
+    x0 = trims[0.0].x
+    d = paper_models(model, x0, trims[0.0].u).to_si().derivatives()
+    g = model.earth.gravity_fps2(x0[S.H]) * FT_M
+    th = x0[S.THETA]
+    u0, w0 = x0[S.U] * FT_M, x0[S.W] * FT_M
+    # Gravity's derivatives (7)-(9) through the total mass matrix (the apparent mass of C_N_alphadot adds
+    # a fraction of a percent to the rocket's own mass in y and z): x_dot = M^-1 F.
+    ev = model.evaluate(x0[None], trims[0.0].u[None])
+    m_inv = np.linalg.inv(ev.mass_matrix[0])
+    mass = model.mass.mass_slug
+    w = mass * model.earth.gravity_fps2(x0[S.H])                          # core units: lbf, slug, ft
+    to_si = np.array([FT_M, FT_M, FT_M, 1.0, 1.0, 1.0])                    # rows: ft/s^2 -> m/s^2; rad/s^2 stay
+    dg_dphi = to_si * (m_inv @ np.array([0.0, w * np.cos(th), 0.0, 0.0, 0.0, 0.0]))
+    dg_dtheta = to_si * (m_inv @ np.array([-w * np.cos(th), 0.0, -w * np.sin(th), 0.0, 0.0, 0.0]))
+    assert d["y_phi"] == pytest.approx(dg_dphi[1], rel=1e-6) and d["n_phi"] == pytest.approx(dg_dphi[5], rel=1e-4)
+    assert d["x_theta"] == pytest.approx(dg_dtheta[0], rel=1e-6) and d["z_theta"] == pytest.approx(dg_dtheta[2], rel=1e-6)
+    assert d["y_phi"] == pytest.approx(g * np.cos(th), rel=5e-3)            # the paper's g cos(theta), no apparent mass
+    assert d["y_p"] == pytest.approx(w0, rel=5e-3)                         # - (r u - p w): + w0 p, over the apparent mass
+    assert d["y_r"] == pytest.approx(-u0, rel=0.02)                        # - u0 r, plus the tail's C_Y_r
+    assert d["x_tau"] == pytest.approx(model.engines.reference_thrust_lbf * LBF_N / 100.0 / (model.mass.mass_slug * SLUG_KG),
+                                       rel=1e-3)
+    assert d["n_zeta"] == pytest.approx(d["m_eta"], rel=1e-5) and d["y_zeta"] == pytest.approx(-d["z_eta"], rel=1e-5)
+    assert d["m_w"] < 0 and d["n_v"] > 0 and d["l_p"] < 0 and d["m_q"] < 0 and d["n_r"] < 0   # stable rocket

@@ -53,15 +53,17 @@ def run(args) -> int:
               "(about the moment reference; derivatives per rad): "
               + ", ".join(f"{k} {float(v[0]):.5g}" for k, v in t1.items()))
     models = paper_models(case.model, res.x, res.u)
+    display = models if args.english else models.to_si()
     shown = {}
-    for label, lm in (("(31) lateral", models.lateral), ("(33) longitudinal", models.longitudinal),
-                      ("(34) pitch plane, inputs [delta_eta alpha_w] = [B G]", models.pitch)):
-        lm = lm if args.english else lm.to_si()
+    for label, lm in (("(31) lateral", display.lateral), ("(33) longitudinal", display.longitudinal),
+                      ("(34) pitch plane, inputs [delta_eta alpha_w] = [B G]", display.pitch)):
         shown[label] = lm
         print(f"{label}: states " + ", ".join(f"{n} [{u}]" for n, u in zip(lm.state_names, lm.state_units))
               + "; inputs " + ", ".join(f"{n} [{u}]" for n, u in zip(lm.input_names, lm.input_units)))
         print(_matrix("A", lm.A, lm.state_names, lm.state_names))
         print(_matrix("B", lm.B, lm.state_names, lm.input_names))
+    named = display.derivatives()
+    print("derivatives of (31), (33): " + ", ".join(f"{k} {v:.5g}" for k, v in named.items()))
     c = coupling(models)
     print("coupling between the planes (largest entry of each block, core units): "
           + ", ".join(f"{k} {v:.3g}" for k, v in c["max_abs"].items())
