@@ -84,6 +84,12 @@ def jacobian_trim(model, vt_fps: float, h_ft: float, gamma_deg: float = 0.0, tra
     the longitudinal one (the speed is then solved for).  ``guess`` seeds the
     controls (names as in the result's ``controls``).
     """
+    given = {"vt_fps": vt_fps, "h_ft": h_ft, "gamma_deg": gamma_deg, "track_deg": track_deg, "beta_deg": beta_deg}
+    if alpha_deg is not None:
+        given["alpha_deg"] = alpha_deg
+    for k, v in given.items():
+        if not np.isfinite(v) or (k == "vt_fps" and v <= 0):
+            raise ValueError(f"trim condition {k} = {v!r}: must be finite" + (" and positive" if k == "vt_fps" else ""))
     if model.earth.omega_effective_rps or model.earth.round:
         raise ValueError("the paper's trim assumes a flat, non-rotating Earth (the rocket's); use hsct_sim.trim")
     gearing = gearing or default_gearing(model)

@@ -70,6 +70,13 @@ def test_paper_trim_for_a_given_alpha_solves_the_speed(model, trims):
     assert res.controls["vt_fps"] == pytest.approx(VT_FPS, rel=1e-6)
 
 
+@pytest.mark.parametrize("kwargs", [{"vt_fps": float("nan")}, {"vt_fps": -10.0}, {"beta_deg": float("inf")}])
+def test_bad_paper_trim_request_is_refused(model, kwargs):
+    args = {"vt_fps": VT_FPS, "h_ft": H_FT, **kwargs}
+    with pytest.raises(ValueError, match=next(iter(kwargs))):
+        jacobian_trim(model, **args)
+
+
 def test_impossible_paper_trim_says_why(model):
     res = jacobian_trim(model, 150.0, 60_000.0)      # far too slow that high: the fins or throttle run out
     assert not res.converged
