@@ -310,3 +310,19 @@ def test_an_si_vehicle_writes_its_csv_in_si(boost, tmp_path):
         assert units[k] == unit
         np.testing.assert_allclose(data[:, k], th[english][:, 0] * factor, rtol=1e-9, atol=1e-9)
     assert data[0, header.index("mass_kg")] == pytest.approx(100.0, rel=1e-9)      # the launch set, as its file says
+
+
+@pytest.mark.slow
+def test_a_batch_of_boosts_is_each_boost_alone():
+    """Monte Carlo style: launch speeds stepped together (mass, inertia and CG per aircraft) give exactly
+    the run flown alone, through burnout."""
+    from hsct_sim.simulation import simulate
+    s = load_scenario("rocket_boost")
+    x0 = np.repeat(s.x0[None], 2, axis=0)
+    x0[1, S.VEL] *= 50.0 / 35.0                                           # off the rail at 50 m/s, not 35
+    batch = simulate(s.model, x0, s.schedule(), 25.0, s.dt_s, s.method, feedback=s.feedback())
+    one = simulate(s.model, x0[1], s.schedule(), 25.0, s.dt_s, s.method, feedback=s.feedback())
+    np.testing.assert_allclose(batch.states[:, 1], one.states[:, 0], rtol=1e-12, atol=1e-9)
+    m = batch["mass_slug"]
+    assert m[-1, 0] == m[-1, 1] < m[0, 0]                                  # both burnt out to the dry mass
+    assert abs(batch["h"][-1, 0] - batch["h"][-1, 1]) > 100.0              # on different trajectories (ft)
