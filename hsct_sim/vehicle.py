@@ -12,6 +12,7 @@ either a path (relative to the vehicle file) or an inline mapping::
     mass: ../refh/mass.yaml
     earth: ../refh/earth.yaml
     units: english                                         # or SI: CSV files, plots, summaries in SI
+    mesh: arrow_wing                                       # the viewer's 3D shape, or rocket
 
 An aerodynamic component is anything with ``surface_names`` and
 ``coefficients(AeroInputs, rigid) -> AeroCoefficients``; :data:`AERO_MODELS`
@@ -99,6 +100,9 @@ def _rocket_motor(spec: dict, geometry: Geometry, src: str, base: Path, files: l
 ENGINE_MODELS = {"throttle": _throttle_engines, "rocket": _rocket_motor}
 
 
+MESHES = ("arrow_wing", "rocket")      # shapes hsct_sim.recording.rerun_export can draw
+
+
 @dataclass
 class Vehicle:
     name: str
@@ -113,6 +117,7 @@ class Vehicle:
     gearing_file: Path | None = None     # optional trim-parameter gearing (hsct_sim.gearing)
     dry_mass_set: str | None = None      # the mass set without propellant: mass follows the engines' propellant
     display_units: str = "english"       # "english" | "SI": the units of the vehicle's CSV files, plots and summaries
+    mesh: str = "arrow_wing"             # the viewer's 3D shape: "arrow_wing" | "rocket"
 
     @property
     def surface_names(self) -> tuple:
@@ -145,10 +150,12 @@ def load_vehicle(name_or_path) -> Vehicle:
     src = str(path)
     data = load_yaml(path)
     check_keys(data, {"name", "description", "provenance", "geometry", "aero", "engines", "mass", "earth", "gearing",
-                      "units"}, src)
-    units = data.get("units", "english")
+                      "units", "mesh"}, src)
+    units, mesh = data.get("units", "english"), data.get("mesh", "arrow_wing")
     if units not in ("english", "SI"):
         raise DataFileError(src, "units", f"must be 'english' or 'SI', got {units!r}")
+    if mesh not in MESHES:
+        raise DataFileError(src, "mesh", f"must be one of {MESHES}, got {mesh!r}")
     require(data, "provenance", src)
     base = path.parent
     files = [path]
@@ -177,4 +184,4 @@ def load_vehicle(name_or_path) -> Vehicle:
         gearing_file = base / str(data["gearing"])
         files.append(gearing_file)
     return Vehicle(str(data.get("name", path.stem)), str(data.get("description", "")), geometry, aero, engines,
-                   mass_sets, earth, path, files, gearing_file, dry_mass_set, units)
+                   mass_sets, earth, path, files, gearing_file, dry_mass_set, units, mesh)

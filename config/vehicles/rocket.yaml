@@ -8,6 +8,7 @@ engines: {model: rocket, file: ../rocket/motor.yaml}
 mass: ../rocket/mass.yaml
 gearing: ../rocket/gearing.yaml
 units: SI          # CSV files, plots and summaries in SI (the core computes in English units)
+mesh: rocket       # the viewer's 3D shape
 earth:
   provenance: "The paper's Earth: flat and non-rotating, with gravity falling off as g0 (Re/(Re+h))^2, eq. (6); g0 = 9.80665 m/s^2 (standard gravity; the paper's 'nominally 9.8'), Re = 6,371,000 m (mean Earth radius, IUGG)."
   kind: flat

@@ -66,10 +66,14 @@ def rocket_mesh(length_ft=9.84, diameter_ft=0.656, nose_ft=1.64, cg_from_nose_ft
 
 
 def vehicle_mesh(vehicle: str = ""):
-    """(vertices, triangles, body-axis arrow length ft) for a vehicle name: a rocket body or the arrow wing."""
-    if "rocket" in str(vehicle).lower():
-        return (*rocket_mesh(), 4.0)
-    return (*arrow_wing_mesh(), 60.0)
+    """(vertices, triangles, body-axis arrow length ft) for a vehicle by name: the shape its vehicle file's
+    ``mesh`` names; the arrow wing when the vehicle is not installed here (a log from elsewhere)."""
+    from ..vehicle import load_vehicle
+    try:
+        mesh = load_vehicle(vehicle).mesh if vehicle else "arrow_wing"
+    except (FileNotFoundError, ValueError):
+        mesh = "arrow_wing"
+    return (*rocket_mesh(), 4.0) if mesh == "rocket" else (*arrow_wing_mesh(), 60.0)
 
 
 def quaternion_xyzw(phi, theta, psi):
