@@ -21,7 +21,8 @@ def _command_modules():
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(prog="hsct-sim", description="Reference H HSCT flight simulator")
+    parser = argparse.ArgumentParser(prog="hsct-sim", description="flight simulator of the Reference H HSCT, and of other "
+                                     "vehicles on the same core (the rocket of the state-space paper)")
     sub = parser.add_subparsers(dest="command", required=True)
     for name, module in _command_modules():
         p = sub.add_parser(name, help=module.HELP, description=module.HELP)
