@@ -5,7 +5,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .config_io import check_keys, number
+from .tables import DataFileError
+
 KINDS = ("doublet", "step", "pulse", "ramp")
+_KEYS = {"inputs", "kind", "start_s", "amplitude", "amplitude_deg", "duration_s"}
 
 
 @dataclass(frozen=True)
@@ -70,3 +74,31 @@ class InputSchedule:
         for m, idx in self.maneuvers:
             u[idx] += m.value(t)
         return u
+
+
+def parse_maneuvers(items, input_names, src: str) -> list:
+    """Maneuvers from a file's ``maneuvers:`` list (scenario and controller files alike).
+
+    ``amplitude`` (or the HSCT files' ``amplitude_deg``) is in the inputs' own unit; a bad entry raises
+    DataFileError naming the file and the entry.
+    """
+    out = []
+    for i, mv in enumerate(items or []):
+        where = f"maneuvers[{i}]"
+        if not isinstance(mv, dict):
+            raise DataFileError(src, where, "must be a mapping")
+        check_keys(mv, _KEYS, src, where)
+        if "amplitude" in mv and "amplitude_deg" in mv:
+            raise DataFileError(src, f"{where}.amplitude", "give amplitude or amplitude_deg, not both")
+        inputs = mv.get("inputs")
+        inputs = (inputs,) if isinstance(inputs, str) else tuple(inputs or ())
+        for name in inputs:
+            if name not in input_names:
+                raise DataFileError(src, f"{where}.inputs", f"unknown input {name!r}; inputs are {tuple(input_names)}")
+        start, duration = number(mv, "start_s", src, where), number(mv, "duration_s", src, where, 1.0)
+        amplitude = number(mv, "amplitude" if "amplitude" in mv else "amplitude_deg", src, where)
+        try:
+            out.append(Maneuver(inputs, str(mv.get("kind")), start, amplitude, duration))
+        except ValueError as exc:
+            raise DataFileError(src, where, str(exc)) from None
+    return out

@@ -21,7 +21,7 @@ import numpy as np
 
 from .config_io import check_keys, config_file, load_yaml, number, require
 from .initial_conditions import full_state, rigid_state
-from .maneuvers import InputSchedule, Maneuver
+from .maneuvers import InputSchedule, parse_maneuvers
 from .mass import mass_properties
 from .model import AircraftModel, ModelOptions
 from .pitch_program import PitchProgram, PitchProgramError, PitchProgramFeedback
@@ -30,7 +30,6 @@ from .vehicle import Vehicle, load_vehicle
 
 _TOP = {"name", "description", "provenance", "vehicle", "mass", "flags", "initial_state", "controls_deg", "controls",
         "sensors", "maneuvers", "integration", "turbulence", "wind_ned_fps", "pitch_program", "notes"}
-_MANEUVER = {"inputs", "kind", "start_s", "amplitude", "amplitude_deg", "duration_s"}
 _MASS = {"mass_set", "autowt", "autocg", "weight_lbf", "xcg_pmac", "ycg_bl_in", "zcg_wl_in"}
 _FLAGS = {"rigid", "tlimit", "rotation", "dryden", "translational_form"}
 _IC = {"u_fps", "v_fps", "w_fps", "p_rps", "q_rps", "r_rps", "h_ft", "lat_deg", "lon_deg",
@@ -126,23 +125,7 @@ def load_scenario(name_or_path) -> Scenario:
         u0[model.input_index(key)] = number(controls, key, src, ckey)
     x0 = full_state(model, rigid, u0)
 
-    maneuvers = []
-    for i, mv in enumerate(data.get("maneuvers") or []):
-        where = f"maneuvers[{i}]"
-        check_keys(mv, _MANEUVER, src, where)
-        if "amplitude" in mv and "amplitude_deg" in mv:
-            raise DataFileError(src, f"{where}.amplitude", "give amplitude or amplitude_deg, not both")
-        inputs = mv.get("inputs")
-        inputs = (inputs,) if isinstance(inputs, str) else tuple(inputs or ())
-        for name in inputs:
-            if name not in model.input_names:
-                raise DataFileError(src, f"{where}.inputs", f"unknown input {name!r}; inputs are {model.input_names}")
-        try:
-            maneuvers.append(Maneuver(inputs, str(mv.get("kind")), number(mv, "start_s", src, where),
-                                      number(mv, "amplitude" if "amplitude" in mv else "amplitude_deg", src, where),
-                                      number(mv, "duration_s", src, where, 1.0)))
-        except ValueError as exc:
-            raise DataFileError(src, where, str(exc)) from None
+    maneuvers = parse_maneuvers(data.get("maneuvers"), model.input_names, src)
 
     program = None
     if data.get("pitch_program") is not None:

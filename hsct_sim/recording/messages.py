@@ -118,30 +118,24 @@ def engine_thrust_limits(model, x, mach) -> tuple:
     return tuple(np.broadcast_to(np.asarray(v, dtype=float).reshape(n, -1), (n, eng.count)) for v in (tmax, tmin))
 
 
-def mass_fields(model, outputs) -> dict:
+def mass_fields(outputs) -> dict:
     """geometry_msgs/Inertia fields (SI) of the mass properties in ``outputs`` (model outputs, arrays or floats).
 
     m (kg); com: the CG in the station-datum frame (:data:`topics.STATION_FRAME`, FLU, m); the inertia tensor
     about the CG in FLU axes (kg m^2; FRD -> FLU leaves ixx, iyy, izz and the tensor's xz element, which is the
-    report's Ixz, eq. 2.10).  Mass, body station of the CG and the principal inertias come from the outputs (they
-    change as propellant burns); the CG's butt line and waterline and Ixz, which the model does not output, are
-    the run's initial ones (constant for the HSCT; zero for the rocket, whose mass sets are axisymmetric).
+    report's Ixz, eq. 2.10).  They change as propellant burns.
     """
-    ini = model.mass
     inertia = SLUG_KG * FT_M ** 2
+    o = {k: np.asarray(outputs[k], dtype=float) for k in _MASS_OUTPUTS}
+    return {"inertia.m": o["mass_slug"] * SLUG_KG, "inertia.com.x": -o["xcg_bs_in"] * IN_M,
+            "inertia.com.y": -o["ycg_bl_in"] * IN_M, "inertia.com.z": o["zcg_wl_in"] * IN_M,
+            "inertia.ixx": o["ixx_slugft2"] * inertia, "inertia.iyy": o["iyy_slugft2"] * inertia,
+            "inertia.izz": o["izz_slugft2"] * inertia, "inertia.ixz": o["ixz_slugft2"] * inertia,
+            "inertia.ixy": np.zeros_like(o["mass_slug"]), "inertia.iyz": np.zeros_like(o["mass_slug"])}
 
-    def out(name, default):
-        return outputs[name] if name in outputs else default
-    return {"inertia.m": np.asarray(out("mass_slug", ini.mass_slug), dtype=float) * SLUG_KG,
-            "inertia.com.x": -np.asarray(out("xcg_bs_in", ini.xcg_bs_in), dtype=float) * IN_M,
-            "inertia.com.y": -np.asarray(out("ycg_bl_in", ini.ycg_bl_in), dtype=float) * IN_M,
-            "inertia.com.z": np.asarray(out("zcg_wl_in", ini.zcg_wl_in), dtype=float) * IN_M,
-            "inertia.ixx": np.asarray(out("ixx_slugft2", ini.ixx_slugft2), dtype=float) * inertia,
-            "inertia.iyy": np.asarray(out("iyy_slugft2", ini.iyy_slugft2), dtype=float) * inertia,
-            "inertia.izz": np.asarray(out("izz_slugft2", ini.izz_slugft2), dtype=float) * inertia,
-            "inertia.ixz": np.asarray(out("ixz_slugft2", ini.ixz_slugft2), dtype=float) * inertia,
-            "inertia.ixy": np.zeros_like(np.asarray(out("mass_slug", ini.mass_slug), dtype=float)),
-            "inertia.iyz": np.zeros_like(np.asarray(out("mass_slug", ini.mass_slug), dtype=float))}
+
+_MASS_OUTPUTS = ("mass_slug", "xcg_bs_in", "ycg_bl_in", "zcg_wl_in", "ixx_slugft2", "iyy_slugft2", "izz_slugft2",
+                 "ixz_slugft2")
 
 
 def mass_from_fields(m, com, ixx, iyy, izz, ixz) -> dict:
@@ -151,14 +145,6 @@ def mass_from_fields(m, com, ixx, iyy, izz, ixz) -> dict:
             "ycg_bl_in": -np.asarray(com[1]) / IN_M, "zcg_wl_in": np.asarray(com[2]) / IN_M,
             "ixx_slugft2": np.asarray(ixx) / inertia, "iyy_slugft2": np.asarray(iyy) / inertia,
             "izz_slugft2": np.asarray(izz) / inertia, "ixz_slugft2": np.asarray(ixz) / inertia}
-
-
-def cg_location_in(model, outputs) -> tuple:
-    """(bs, bl, wl) of the CG, in, from the outputs (body station; butt line and waterline as in :func:`mass_fields`)."""
-    ini = model.mass
-    return (outputs["xcg_bs_in"] if "xcg_bs_in" in outputs else ini.xcg_bs_in,
-            outputs["ycg_bl_in"] if "ycg_bl_in" in outputs else ini.ycg_bl_in,
-            outputs["zcg_wl_in"] if "zcg_wl_in" in outputs else ini.zcg_wl_in)
 
 
 def named_commands(input_names) -> bool:
@@ -222,7 +208,7 @@ def time_history_tables(th, scenario, aircraft: int = 0, clock: bool = False, co
     tables.append(TopicTable(T.FLIGHT_STATE, T.TYPES[T.FLIGHT_STATE], fs, cols, ns))
 
     outs = {k: v[:, aircraft] for k, v in th.outputs.items()}
-    cg = [np.broadcast_to(np.asarray(c, dtype=float), (n,)) for c in cg_location_in(model, outs)]
+    cg = [np.broadcast_to(np.asarray(outs[k], dtype=float), (n,)) for k in ("xcg_bs_in", "ycg_bl_in", "zcg_wl_in")]
     acc = {"header": _header(),
            "cg": {"name": "cg", "bs_in": float(cg[0][0]), "bl_in": float(cg[1][0]), "wl_in": float(cg[2][0]),
                   "gravity_bias_removed": False},
@@ -253,7 +239,7 @@ def time_history_tables(th, scenario, aircraft: int = 0, clock: bool = False, co
         tables.append(TopicTable(T.ENGINES, T.TYPES[T.ENGINES], eng, cols, ns))
 
     tables.append(TopicTable(T.MASS, T.TYPES[T.MASS], {"header": _header(T.STATION_FRAME), "inertia": {"com": {}}},
-                             dict(stamp, **{k: np.broadcast_to(v, (n,)) for k, v in mass_fields(model, outs).items()}),
+                             dict(stamp, **{k: np.broadcast_to(v, (n,)) for k, v in mass_fields(outs).items()}),
                              ns))
 
     applied = {"header": _header(""), "names": list(model.input_names), "values_deg": [0.0] * model.n_inputs}

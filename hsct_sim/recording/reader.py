@@ -178,15 +178,18 @@ def _time_histories(log: LogData) -> dict:
     for extra in ("gust_u_fps", "gust_v_fps", "gust_w_fps", "real_time_factor"):
         out[extra] = np.array([getattr(m, extra) for _, m in states], dtype=float)
 
-    def aligned(topic, getters):
+    def aligned(topic, getters) -> dict:
+        """Columns of a topic's messages on the flight-state stamps (NaN where none was logged)."""
         rows = log.decoded(topic)
         idx = np.searchsorted(stamps, [t for t, _ in rows])
         ok = (idx < len(stamps)) & (stamps[np.minimum(idx, len(stamps) - 1)] == np.array([t for t, _ in rows]))
+        cols = {}
         for name, get in getters(rows[0][1] if rows else None).items():
             col = np.full(len(stamps), np.nan)
             vals = np.array([get(m) for _, m in rows], dtype=float)
             col[idx[ok]] = vals[ok]
-            out[name] = col
+            cols[name] = col
+        return cols
 
     for topic in log.topics_of_type("/Accelerometers")[:1]:
         def acc(m0):
@@ -195,7 +198,7 @@ def _time_histories(log: LogData) -> dict:
                 for a in "xyz":
                     g[f"n{a}_s{k + 1}_g"] = lambda m, a=a, k=k: getattr(m.sensors[k], f"n{a}_g")
             return g
-        aligned(topic, acc)
+        out.update(aligned(topic, acc))
     for topic in log.topics_of_type("/EngineState")[:1]:
         def eng(m0):
             g = {}
@@ -206,20 +209,18 @@ def _time_histories(log: LogData) -> dict:
                 g[f"thrust{k + 1}_max_lbf"] = lambda m, k=k: m.engines[k].thrust_max_lbf
                 g[f"thrust{k + 1}_min_lbf"] = lambda m, k=k: m.engines[k].thrust_min_lbf
             return g
-        aligned(topic, eng)
+        out.update(aligned(topic, eng))
     for topic in log.topics_of_type("/InertiaStamped")[:1]:
-        # mass_slug, xcg_bs_in, ycg_bl_in, zcg_wl_in, ixx_slugft2, ... (hsct_sim.recording.messages.mass_fields)
-        def inertia(m0):
-            def get(name):
-                return lambda m: mass_from_fields(m.inertia.m, (m.inertia.com.x, m.inertia.com.y, m.inertia.com.z),
-                                                  m.inertia.ixx, m.inertia.iyy, m.inertia.izz, m.inertia.ixz)[name]
-            return {name: get(name) for name in mass_from_fields(0.0, (0.0, 0.0, 0.0), 0.0, 0.0, 0.0, 0.0)}
-        aligned(topic, inertia)
+        # SI fields, then mass_slug, xcg_bs_in, ..., ixz_slugft2 (the inverse of recording.messages.mass_fields)
+        si = aligned(topic, lambda m0: {
+            "m": lambda m: m.inertia.m, "x": lambda m: m.inertia.com.x, "y": lambda m: m.inertia.com.y,
+            "z": lambda m: m.inertia.com.z, **{f: (lambda m, f=f: getattr(m.inertia, f)) for f in ("ixx", "iyy", "izz", "ixz")}})
+        out.update(mass_from_fields(si["m"], (si["x"], si["y"], si["z"]), si["ixx"], si["iyy"], si["izz"], si["ixz"]))
     applied = [t for t in log.topics_of_type("/NamedInputs") if t.endswith("applied")] or \
         log.topics_of_type("/NamedInputs")[:1]
     for topic in applied[:1]:
-        aligned(topic, lambda m0: {name: (lambda m, i=i: m.values_deg[i])
-                                   for i, name in enumerate(list(m0.names) if m0 else [])})
+        out.update(aligned(topic, lambda m0: {name: (lambda m, i=i: m.values_deg[i])
+                                              for i, name in enumerate(list(m0.names) if m0 else [])}))
     return out
 
 

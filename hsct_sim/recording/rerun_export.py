@@ -212,8 +212,9 @@ def vehicle_of(log) -> tuple:
     name = name or meta.get("vehicle", "")
     if inputs is None:
         return name, None
+    # Logs from before engines named their inputs are the HSCT's, whose engine inputs are PLA1..4.
     engine_inputs = set(json.loads(meta["engine_inputs"])) if meta.get("engine_inputs") else \
-        {n for n in inputs if n.startswith("PLA") or n in ("TAU", "GIMBAL_G1", "GIMBAL_G2")}
+        {n for n in inputs if n.startswith("PLA")}
     return name, [n for n in inputs if n not in engine_inputs]
 
 

@@ -32,7 +32,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import yaml
 
-from ..maneuvers import InputSchedule, Maneuver
+from ..maneuvers import InputSchedule, parse_maneuvers
 from ..pitch_program import PitchProgram, clamp
 
 DEG = 180.0 / math.pi
@@ -107,24 +107,7 @@ def load_maneuvers(path, input_names) -> list:
     if not path:
         return []
     data = _read(path)
-    items = data.get("maneuvers") if isinstance(data, dict) else data
-    out = []
-    for i, mv in enumerate(items or []):
-        if not isinstance(mv, dict):
-            raise ValueError(f"{path}: maneuvers[{i}] must be a mapping")
-        unknown = set(mv) - {"inputs", "kind", "start_s", "amplitude", "amplitude_deg", "duration_s"}
-        if unknown:
-            raise ValueError(f"{path}: maneuvers[{i}]: unknown keys {sorted(unknown)}")
-        if "amplitude" in mv and "amplitude_deg" in mv:
-            raise ValueError(f"{path}: maneuvers[{i}]: give amplitude or amplitude_deg, not both")
-        inputs = mv.get("inputs")
-        inputs = (inputs,) if isinstance(inputs, str) else tuple(inputs or ())
-        for name in inputs:
-            if name not in input_names:
-                raise ValueError(f"{path}: maneuvers[{i}]: unknown input {name!r}; inputs are {input_names}")
-        out.append(Maneuver(inputs, str(mv.get("kind")), float(mv.get("start_s", 0.0)),
-                            float(mv.get("amplitude", mv.get("amplitude_deg", 0.0))), float(mv.get("duration_s", 1.0))))
-    return out
+    return parse_maneuvers(data.get("maneuvers") if isinstance(data, dict) else data, input_names, str(path))
 
 
 @dataclass

@@ -40,7 +40,6 @@ environment.apply_defaults()
 
 import rclpy  # noqa: E402
 from rclpy.executors import SingleThreadedExecutor  # noqa: E402
-from rclpy.node import Node  # noqa: E402
 
 from hsct_msgs.msg import FlightState, NamedInputs, SurfaceCommand, ThrottleCommand, VehicleInfo  # noqa: E402
 from hsct_msgs.srv import Reset, Trim  # noqa: E402
@@ -50,6 +49,7 @@ from ..recording.messages import named_commands  # noqa: E402
 from . import messages  # noqa: E402
 from .control_laws import ControlLaw, Loops, load_maneuvers, load_pitch_program  # noqa: E402
 from .dynamics_node import COMMAND_QOS, LATCHED_QOS, STREAM_QOS  # noqa: E402
+from .node_base import ConfiguredNode  # noqa: E402
 from .shutdown import normal_stop  # noqa: E402
 
 _KNOWN = {"trim.option", "trim.max_iterations", "trim.time_limit_s", "maneuver_file",
@@ -73,12 +73,9 @@ def resolve_path(path: str) -> str:
     raise ControllerError(f"maneuver_file {path!r} not found (looked in the current folder and {config_dir()})")
 
 
-class ControllerNode(Node):
+class ControllerNode(ConfiguredNode):
     def __init__(self, **kwargs):
-        kwargs.setdefault("namespace", "hsct")
-        super().__init__("controller", allow_undeclared_parameters=True,
-                         automatically_declare_parameters_from_overrides=True, **kwargs)
-        self.params = {name: p.value for name, p in self._parameters.items()}
+        super().__init__("controller", **kwargs)
         for key in self.params:
             if key not in _KNOWN and not key.startswith(_PREFIXES):
                 raise ControllerError(f"unknown parameter {key!r}; known: {', '.join(sorted(_KNOWN))}, "

@@ -56,6 +56,7 @@ from .commands import CommandRejected, InputLimits, validate  # noqa: E402
 from .config import ConfigError, DynamicsConfig  # noqa: E402
 from .shutdown import normal_stop  # noqa: E402
 from .engine import SimEngine, StepRefused  # noqa: E402
+from .node_base import ConfiguredNode  # noqa: E402
 
 STREAM_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=100, reliability=ReliabilityPolicy.RELIABLE)
 COMMAND_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=10, reliability=ReliabilityPolicy.RELIABLE)
@@ -77,13 +78,10 @@ class _Group:
         self.stamp = -1.0        # header stamp (sim s) of the last valid command
 
 
-class DynamicsNode(Node):
+class DynamicsNode(ConfiguredNode):
     def __init__(self, **kwargs):
-        kwargs.setdefault("namespace", "hsct")
-        super().__init__("dynamics", allow_undeclared_parameters=True,
-                         automatically_declare_parameters_from_overrides=True, **kwargs)
-        params = {name: p.value for name, p in self._parameters.items()}
-        self.cfg = DynamicsConfig.from_params(params)
+        super().__init__("dynamics", **kwargs)
+        self.cfg = DynamicsConfig.from_params(self.params)
         self.scenario = self.cfg.load_scenario()
         model = self.model = self.scenario.model
         self.limits = InputLimits.of(model)

@@ -23,7 +23,7 @@ from hsct_msgs.msg import (AccelerometerReading, Accelerometers, Engine, EngineS
 from .. import state as S
 from ..frames import t_bv
 from ..recording import topics as T
-from ..recording.messages import cg_location_in, engine_commands, engine_thrust_limits, mass_fields
+from ..recording.messages import engine_commands, engine_thrust_limits, mass_fields
 from . import rep103
 
 ODOM, ODOM_NED, BASE_LINK, BASE_LINK_FRD = "odom", "odom_ned", "base_link", "base_link_frd"
@@ -33,6 +33,13 @@ def stamp(t_s: float) -> Time:
     """builtin_interfaces/Time of a simulation time (s, >= 0), to the nanosecond."""
     ns = int(round(float(t_s) * 1e9))
     return Time(sec=ns // 1_000_000_000, nanosec=ns % 1_000_000_000)
+
+
+def stamped(msg, t_s, frame: str = ""):
+    """``msg`` with its header's stamp at sim time t_s and its frame (the message, for chaining)."""
+    msg.header.stamp = stamp(t_s)
+    msg.header.frame_id = frame
+    return msg
 
 
 def time_of(t: Time) -> float:
@@ -59,8 +66,7 @@ THROTTLE_INPUTS = [f[:-4].upper() for f in THROTTLE_FIELDS]
 
 
 def _command(cls, fields, inputs, t_s, u_by_name: dict):
-    msg = cls()
-    msg.header.stamp = stamp(t_s)
+    msg = stamped(cls(), t_s)
     for f, n in zip(fields, inputs):
         setattr(msg, f, float(u_by_name.get(n, 0.0)))
     return msg
@@ -76,8 +82,7 @@ def throttle_command(t_s, u_by_name: dict) -> ThrottleCommand:
 
 def named_inputs(t_s, names, values) -> NamedInputs:
     """A NamedInputs command (or report) of inputs by name, each in its unit (deg; % for a rocket's TAU)."""
-    msg = NamedInputs()
-    msg.header.stamp = stamp(t_s)
+    msg = stamped(NamedInputs(), t_s)
     msg.names = [str(n) for n in names]
     msg.values_deg = doubles(values)
     return msg
@@ -111,9 +116,7 @@ class MessageFactory:
 
     # ---- hsct_msgs ----------------------------------------------------------------------------
     def flight_state(self, t, k, x, o, gust, status: dict) -> FlightState:
-        m = FlightState()
-        m.header.stamp = stamp(t)
-        m.header.frame_id = BASE_LINK_FRD
+        m = stamped(FlightState(), t, BASE_LINK_FRD)
         m.sim_time_s = float(t)
         m.step = int(k)
         m.latitude_rad, m.longitude_rad, m.altitude_ft = float(x[S.LAT]), float(x[S.LON]), float(x[S.H])
@@ -134,11 +137,9 @@ class MessageFactory:
         return m
 
     def accelerometers(self, t, o) -> Accelerometers:
-        msg = Accelerometers()
-        msg.header.stamp = stamp(t)
-        msg.header.frame_id = BASE_LINK_FRD
-        cg = cg_location_in(self.model, o)         # where the CG is now (it moves as a rocket burns)
-        msg.cg = AccelerometerReading(name="cg", bs_in=float(cg[0]), bl_in=float(cg[1]), wl_in=float(cg[2]),
+        msg = stamped(Accelerometers(), t, BASE_LINK_FRD)
+        # Where the CG is now (it moves as a rocket burns).
+        msg.cg = AccelerometerReading(name="cg", bs_in=o["xcg_bs_in"], bl_in=o["ycg_bl_in"], wl_in=o["zcg_wl_in"],
                                       nx_g=o["nx_g"], ny_g=o["ny_g"], nz_g=o["nz_g"], gravity_bias_removed=False)
         sensors = []
         for i, name in enumerate(self.sensor_names):
@@ -150,9 +151,7 @@ class MessageFactory:
         return msg
 
     def engines(self, t, x, u, o) -> EngineState:
-        msg = EngineState()
-        msg.header.stamp = stamp(t)
-        msg.header.frame_id = BASE_LINK_FRD
+        msg = stamped(EngineState(), t, BASE_LINK_FRD)
         eng = self.model.engines
         if eng:
             tmax, tmin = engine_thrust_limits(self.model, x[None, :], [o["mach"]])
@@ -165,11 +164,9 @@ class MessageFactory:
 
     def mass(self, t, o) -> InertiaStamped:
         """Mass, CG and inertia now (geometry_msgs/InertiaStamped, SI; see recording.messages.mass_fields)."""
-        msg = InertiaStamped()
-        msg.header.stamp = stamp(t)
-        msg.header.frame_id = T.STATION_FRAME
+        msg = stamped(InertiaStamped(), t, T.STATION_FRAME)
         i = msg.inertia
-        for path, value in mass_fields(self.model, o).items():
+        for path, value in mass_fields(o).items():
             obj = i.com if path.startswith("inertia.com.") else i
             setattr(obj, path.rsplit(".", 1)[1], float(value))
         return msg
@@ -181,8 +178,7 @@ class MessageFactory:
         """The vehicle and run; weight and CG those of the outputs ``o`` of the current state if given
         (the mass at this reset: a rocket's falls as it burns), else the run's initial ones."""
         sc, mdl = self.scenario, self.model
-        msg = VehicleInfo()
-        msg.header.stamp = stamp(t)
+        msg = stamped(VehicleInfo(), t)
         msg.scenario, msg.vehicle, msg.description = sc.name, sc.vehicle.name, sc.description
         msg.integrator, msg.dt_s = sc.method, float(sc.dt_s)
         msg.state_names, msg.state_units = list(mdl.state_names), list(mdl.state_units)
@@ -207,9 +203,7 @@ class MessageFactory:
 
     def odometry(self, t, x, o, pose=None) -> Odometry:
         pos, q = pose or self._pose(x)
-        msg = Odometry()
-        msg.header.stamp = stamp(t)
-        msg.header.frame_id = ODOM
+        msg = stamped(Odometry(), t, ODOM)
         msg.child_frame_id = BASE_LINK
         p = msg.pose.pose
         p.position.x, p.position.y, p.position.z = pos
@@ -234,9 +228,7 @@ class MessageFactory:
         specs += [(imu_frame(n), o[f"nx_s{i + 1}_g"], o[f"ny_s{i + 1}_g"], o[f"nz_s{i + 1}_g"], True)
                   for i, n in enumerate(self.sensor_names)]
         for frame, nx, ny, nz, bias_removed in specs:
-            m = Imu()
-            m.header.stamp = stamp(t)
-            m.header.frame_id = frame
+            m = stamped(Imu(), t, frame)
             m.orientation.x, m.orientation.y, m.orientation.z, m.orientation.w = q
             m.angular_velocity.x, m.angular_velocity.y, m.angular_velocity.z = w
             a = rep103.specific_force_flu_mps2(nx, ny, nz, g, bias_removed)
@@ -246,9 +238,7 @@ class MessageFactory:
 
     def tf(self, t, x, pose=None) -> TFMessage:
         pos, q = pose or self._pose(x)
-        ts = TransformStamped()
-        ts.header.stamp = stamp(t)
-        ts.header.frame_id = ODOM
+        ts = stamped(TransformStamped(), t, ODOM)
         ts.child_frame_id = BASE_LINK
         tr = ts.transform.translation
         tr.x, tr.y, tr.z = pos
@@ -265,9 +255,8 @@ class MessageFactory:
                           (0.0, 0.0, 0.0, 1.0)))
         out = []
         for parent, child, pos, q in items:
-            ts = TransformStamped()
-            ts.header.stamp = stamp(t)
-            ts.header.frame_id, ts.child_frame_id = parent, child
+            ts = stamped(TransformStamped(), t, parent)
+            ts.child_frame_id = child
             ts.transform.translation.x, ts.transform.translation.y, ts.transform.translation.z = (float(c) for c in pos)
             ts.transform.rotation.x, ts.transform.rotation.y, ts.transform.rotation.z, ts.transform.rotation.w = \
                 (float(c) for c in q)

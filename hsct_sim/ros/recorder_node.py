@@ -25,7 +25,6 @@ from . import environment
 environment.apply_defaults()
 
 import rclpy  # noqa: E402
-from rclpy.node import Node  # noqa: E402
 
 from geometry_msgs.msg import InertiaStamped  # noqa: E402
 from hsct_msgs.msg import Accelerometers, EngineState, FlightState, NamedInputs, VehicleInfo  # noqa: E402
@@ -33,6 +32,7 @@ from hsct_msgs.msg import Accelerometers, EngineState, FlightState, NamedInputs,
 from ..recording import topics as T  # noqa: E402
 from ..recording.messages import mass_from_fields  # noqa: E402
 from .dynamics_node import LATCHED_QOS, STREAM_QOS  # noqa: E402
+from .node_base import ConfiguredNode  # noqa: E402
 from .shutdown import normal_stop  # noqa: E402
 
 READY_LINE = "recorder: ready"
@@ -84,12 +84,10 @@ class Recording:
                            tuple(self.info.input_names), {"source": "ros", "dt_s": self.info.dt_s})
 
 
-class RecorderNode(Node):
+class RecorderNode(ConfiguredNode):
     def __init__(self, **kwargs):
-        kwargs.setdefault("namespace", "hsct")
-        super().__init__("recorder", allow_undeclared_parameters=True,
-                         automatically_declare_parameters_from_overrides=True, **kwargs)
-        p = {name: q.value for name, q in self._parameters.items()}
+        super().__init__("recorder", **kwargs)
+        p = self.params
         self.out_dir = Path(str(p.get("out_dir", "results")))
         self.scenario_name = str(p.get("scenario", ""))
         self.compare = bool(p.get("compare_with_library", False))
