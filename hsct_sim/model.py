@@ -250,7 +250,8 @@ class AircraftModel:
             out[f"thrust{k + 1}_lbf"] = thrust[:, k]
             out[f"pla{k + 1}_filtered_deg"] = plaf[:, k]
         if len(self.sensor_offsets_ft):
-            offsets = sensor_offsets_ft(self.sensors_bs_bl_wl_in, ms.cg_bs_bl_wl_in)
+            offsets = (sensor_offsets_ft(self.sensors_bs_bl_wl_in, ms.cg_bs_bl_wl_in) if self.mass_model.variable
+                       else self.sensor_offsets_ft)
             ns = sensor_load_factors(n_cg, rates, vdot[:, 3:], g, offsets)
             for k in range(ns.shape[1]):
                 for j, axis in enumerate("xyz"):

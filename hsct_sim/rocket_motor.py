@@ -76,13 +76,10 @@ class RocketMotor:
     def input_units(self) -> tuple:
         return ("%",) + (("deg", "deg") if self.gimballed else ())
 
-    @property
-    def input_min(self) -> np.ndarray:
-        return np.array([self.tau_min_pct] + [-self.gimbal_limit_deg] * (2 if self.gimballed else 0))
-
-    @property
-    def input_max(self) -> np.ndarray:
-        return np.array([self.tau_max_pct] + [self.gimbal_limit_deg] * (2 if self.gimballed else 0))
+    def __post_init__(self):
+        # The input limits, fixed by the data, are used at every evaluation.
+        self.input_min = np.array([self.tau_min_pct] + [-self.gimbal_limit_deg] * (2 if self.gimballed else 0))
+        self.input_max = np.array([self.tau_max_pct] + [self.gimbal_limit_deg] * (2 if self.gimballed else 0))
 
     @property
     def propellant_states(self) -> tuple:
