@@ -17,7 +17,8 @@ flight-simulator choice: tables never run away); ``linear`` extends the edge
 segment.  Either way, every evaluation counts how many points fell outside the
 grid in :attr:`Table.out_of_range_count` so a caller can report it.
 
-Interpolation is multilinear, in a compiled kernel (:mod:`hsct_sim.core.compiled`):
+Interpolation is multilinear, in a compiled kernel (:func:`hsct_sim.core.kernel_data.stack_lookup`,
+the same lookup the compiled model evaluation makes):
 every argument may be an array of any (common, broadcastable) shape, which is
 how many aircraft are evaluated in one call.
 """
@@ -28,6 +29,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .compiled import kernel
+from .kernel_data import KernelData, stack_lookup
 
 
 class DataFileError(ValueError):
@@ -142,34 +144,40 @@ class TableStack:
         self.axis_out_counts = [0] * len(first.axis_names)
         self.axis_seen = [[np.inf, -np.inf] for _ in first.axis_names]
         self.column = {n: i for i, n in enumerate(self.names)}
+        self._packed = None
         self.breakpoints = first.breakpoints
         self.clamp = first.extrapolation == "clamp"
         self.values = np.stack([t.values for t in tables], axis=-1)
         self.out_of_range_count = 0
-        # The kernel's form of the grid: breakpoints end to end, values (grid points, tables).
-        self._breakpoints = np.concatenate(self.breakpoints)
-        self._sizes = np.array([bp.size for bp in self.breakpoints], dtype=np.int64)
-        self._starts = np.concatenate([[0], np.cumsum(self._sizes)[:-1]]).astype(np.int64)
-        self._flat_values = np.ascontiguousarray(self.values.reshape(-1, len(tables)))
+
+    def note_outside(self, axis_counts, lowest, highest) -> None:
+        """Record lookups that fell outside the grid: count per axis, lowest and highest coordinate seen."""
+        n_out = int(np.sum(axis_counts))
+        if not n_out:
+            return
+        self.out_of_range_count += n_out
+        _OUTSIDE_TOTAL[0] += n_out
+        for d, n in enumerate(axis_counts):
+            if n:
+                self.axis_out_counts[d] += int(n)
+                self.axis_seen[d] = [min(self.axis_seen[d][0], float(lowest[d])),
+                                     max(self.axis_seen[d][1], float(highest[d]))]
 
     def __call__(self, *args) -> np.ndarray:
         """Multilinear interpolation at the points (arrays broadcast together); shape (..., n_tables)."""
+        if self._packed is None:
+            kd = KernelData()
+            self._packed = (kd, kd.table_stack(self)) + kd.finish()
+        kd, desc, fdata, idata = self._packed
         points = np.broadcast_arrays(*(np.asarray(x, dtype=float) for x in args))
         shape = points[0].shape
-        stacked = np.empty((len(points), points[0].size))
+        stacked = np.zeros((3, points[0].size))
         for d, x in enumerate(points):
             stacked[d] = x.reshape(-1)
-        out = np.empty((stacked.shape[1], self._flat_values.shape[1]))
-        counts, seen = np.zeros(len(points), dtype=np.int64), np.array(self.axis_seen, dtype=float)
-        _interpolate(stacked, self._breakpoints, self._starts, self._sizes, self._flat_values, self.clamp, out,
-                     counts, seen)
-        n_out = int(counts.sum())
-        if n_out:
-            self.out_of_range_count += n_out
-            _OUTSIDE_TOTAL[0] += n_out
-            for d in range(len(points)):
-                self.axis_out_counts[d] += int(counts[d])
-                self.axis_seen[d] = [float(seen[d, 0]), float(seen[d, 1])]
+        out = np.empty((stacked.shape[1], len(self.names)))
+        counts, seen = kd.scratch(1)
+        _interpolate(stacked, fdata, idata, desc, out, counts[0], seen[0])
+        kd.absorb(counts, seen)
         return out.reshape(shape + (out.shape[1],))
 
 
@@ -251,41 +259,8 @@ def _stacks_of(root) -> list:
     return sorted(found, key=lambda s: (s.source, s.names))
 
 
-@kernel("void(float64[:, :], float64[:], int64[:], int64[:], float64[:, :], boolean, float64[:, :], int64[:], "
-        "float64[:, :])")
-def _interpolate(points, breakpoints, starts, sizes, values, clamp, out, axis_counts, seen):
-    """Multilinear interpolation of the tables ``values`` (grid points row-major, tables) at ``points`` (axes, n).
-
-    Axis d's breakpoints are ``breakpoints[starts[d]:starts[d] + sizes[d]]``.  Counts in ``axis_counts[d]``
-    the coordinates that fell outside axis d (clamped to the edge when ``clamp``, else extrapolated) and
-    widens ``seen[d]`` (min, max) to them.
-    """
-    n_axes, n = points.shape
-    n_tables = values.shape[1]
-    index = np.empty(n_axes, np.int64)
-    frac = np.empty(n_axes)
-    for k in range(n):
-        for d in range(n_axes):
-            bp = breakpoints[starts[d]:starts[d] + sizes[d]]
-            x = points[d, k]
-            i = 0
-            while i < sizes[d] - 2 and bp[i + 1] <= x:
-                i += 1
-            t = (x - bp[i]) / (bp[i + 1] - bp[i])
-            if not (0.0 <= t <= 1.0):
-                axis_counts[d] += 1
-                seen[d, 0] = min(seen[d, 0], x)
-                seen[d, 1] = max(seen[d, 1], x)
-                if clamp:
-                    t = 0.0 if t < 0.0 else (1.0 if t > 1.0 else t)
-            index[d], frac[d] = i, t
-        for c in range(n_tables):
-            out[k, c] = 0.0
-        for corner in range(1 << n_axes):
-            weight, flat = 1.0, 0
-            for d in range(n_axes):
-                bit = (corner >> d) & 1
-                weight *= frac[d] if bit else 1.0 - frac[d]
-                flat = flat * sizes[d] + index[d] + bit
-            for c in range(n_tables):
-                out[k, c] += weight * values[flat, c]
+@kernel("void(float64[:, :], float64[:], int64[:], int64, float64[:, :], int64[:], float64[:, :])")
+def _interpolate(points, fdata, idata, desc, out, counts, seen):
+    """:func:`hsct_sim.core.kernel_data.stack_lookup` at each column of ``points`` (3, n): rows of ``out``."""
+    for k in range(points.shape[1]):
+        stack_lookup(fdata, idata, desc, points[0, k], points[1, k], points[2, k], out[k], counts, seen)

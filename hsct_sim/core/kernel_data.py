@@ -1,0 +1,132 @@
+"""A vehicle's data as the compiled kernels take it: two flat arrays, built once at load.
+
+Every component of a model (Earth, mass, aerodynamics, engines, sensors)
+writes its constants and tables into one :class:`KernelData` when the model is
+assembled; the compiled model evaluation then reads them from ``fdata``
+(float64) and ``idata`` (int64) at the offsets the component recorded.  So the
+data of any vehicle cross into compiled code as two arguments, the kernels'
+signatures do not change from vehicle to vehicle, and nothing is converted per
+step.
+
+A table stack (:class:`hsct_sim.core.tables.TableStack`) is stored as a
+descriptor in ``idata`` (see :func:`stack_lookup`) and its breakpoints and
+values in ``fdata``.  Each stack axis gets a *slot*: the kernels count the
+lookups that fell outside the grid per slot and aircraft (``counts``) and the
+lowest and highest coordinate seen outside it (``seen``);
+:meth:`KernelData.absorb` hands those back to the stacks, which report them
+(:class:`hsct_sim.core.tables.TableExcursions`) as the NumPy lookups did.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .compiled import kernel
+
+# Stack descriptor layout in idata, from its offset o: then (breakpoint start, size) per axis.
+DESC_AXES, DESC_TABLES, DESC_CLAMP, DESC_VALUES, DESC_SLOT, DESC_FIRST_AXIS = range(6)
+MAX_AXES = 3
+
+
+class KernelData:
+    """Builder of ``fdata``/``idata``: components append their numbers and tables and keep the offsets."""
+
+    def __init__(self):
+        self._f: list[float] = []
+        self._i: list[int] = []
+        self.stacks: list = []          # (stack, first slot)
+        self.n_slots = 0
+
+    def floats(self, values) -> int:
+        """Append floats; return the offset of the first in ``fdata``."""
+        offset = len(self._f)
+        self._f.extend(float(v) for v in np.asarray(values, dtype=float).reshape(-1))
+        return offset
+
+    def ints(self, values) -> int:
+        """Append ints; return the offset of the first in ``idata``."""
+        offset = len(self._i)
+        self._i.extend(int(v) for v in np.asarray(values, dtype=np.int64).reshape(-1))
+        return offset
+
+    def set_int(self, offset: int, value: int) -> None:
+        """Fill in an int reserved earlier (a header written before the data it points to)."""
+        self._i[offset] = int(value)
+
+    def table_stack(self, stack) -> int:
+        """Store a :class:`~hsct_sim.core.tables.TableStack`; return its descriptor's offset in ``idata``."""
+        n_axes = len(stack.breakpoints)
+        if not 1 <= n_axes <= MAX_AXES:
+            raise ValueError(f"{stack.source}: tables {stack.names}: the compiled lookup takes 1 to {MAX_AXES} axes, "
+                             f"got {n_axes}")
+        starts = [self.floats(bp) for bp in stack.breakpoints]
+        values = self.floats(stack.values.reshape(-1))      # grid points row-major, tables innermost
+        slot = self.n_slots
+        self.n_slots += n_axes
+        self.stacks.append((stack, slot))
+        desc = self.ints([n_axes, len(stack.names), int(stack.clamp), values, slot])
+        for start, bp in zip(starts, stack.breakpoints):
+            self.ints([start, bp.size])
+        return desc
+
+    def finish(self) -> tuple[np.ndarray, np.ndarray]:
+        """The arrays the kernels take (at least one element each, so the signatures hold for empty data)."""
+        return np.array(self._f or [0.0], dtype=float), np.array(self._i or [0], dtype=np.int64)
+
+    def scratch(self, n_aircraft: int) -> tuple[np.ndarray, np.ndarray]:
+        """Per-aircraft out-of-grid ``counts`` (n, slots) and ``seen`` (n, slots, 2) for one kernel call."""
+        slots = max(self.n_slots, 1)
+        seen = np.empty((n_aircraft, slots, 2))
+        seen[..., 0], seen[..., 1] = np.inf, -np.inf
+        return np.zeros((n_aircraft, slots), dtype=np.int64), seen
+
+    def absorb(self, counts, seen) -> int:
+        """Hand the kernel's out-of-grid counts back to the stacks; return how many lookups went out."""
+        total = int(counts.sum())
+        if total:
+            per_slot, lo, hi = counts.sum(axis=0), seen[..., 0].min(axis=0), seen[..., 1].max(axis=0)
+            for stack, slot in self.stacks:
+                stack.note_outside(per_slot[slot:slot + len(stack.breakpoints)],
+                                   lo[slot:slot + len(stack.breakpoints)], hi[slot:slot + len(stack.breakpoints)])
+        return total
+
+
+@kernel("void(float64[:], int64[:], int64, float64, float64, float64, float64[:], int64[:], float64[:, :])")
+def stack_lookup(fdata, idata, o, x0, x1, x2, out, counts, seen):
+    """Multilinear interpolation of the stack whose descriptor is at ``idata[o]``, at (x0, x1, x2)[:axes].
+
+    ``out[:n_tables]`` gets one value per table.  A coordinate outside its axis
+    is counted in ``counts[slot + axis]``, widens ``seen[slot + axis]`` (min, max),
+    and is held at the edge (``clamp``) or extrapolated along the edge segment.
+    """
+    n_axes, n_tables, clamp = idata[o + DESC_AXES], idata[o + DESC_TABLES], idata[o + DESC_CLAMP]
+    values, slot = idata[o + DESC_VALUES], idata[o + DESC_SLOT]
+    index = np.empty(MAX_AXES, np.int64)
+    frac = np.empty(MAX_AXES)
+    sizes = np.empty(MAX_AXES, np.int64)
+    for d in range(n_axes):
+        x = x0 if d == 0 else (x1 if d == 1 else x2)
+        start, size = idata[o + DESC_FIRST_AXIS + 2 * d], idata[o + DESC_FIRST_AXIS + 2 * d + 1]
+        sizes[d] = size
+        i = 0
+        while i < size - 2 and fdata[start + i + 1] <= x:
+            i += 1
+        lo, hi = fdata[start + i], fdata[start + i + 1]
+        t = (x - lo) / (hi - lo)
+        if not (0.0 <= t <= 1.0):
+            counts[slot + d] += 1
+            seen[slot + d, 0] = min(seen[slot + d, 0], x)
+            seen[slot + d, 1] = max(seen[slot + d, 1], x)
+            if clamp:
+                t = 0.0 if t < 0.0 else (1.0 if t > 1.0 else t)
+        index[d], frac[d] = i, t
+    for c in range(n_tables):
+        out[c] = 0.0
+    for corner in range(1 << n_axes):
+        weight, flat = 1.0, 0
+        for d in range(n_axes):
+            bit = (corner >> d) & 1
+            weight *= frac[d] if bit else 1.0 - frac[d]
+            flat = flat * sizes[d] + index[d] + bit
+        base = values + flat * n_tables
+        for c in range(n_tables):
+            out[c] += weight * fdata[base + c]

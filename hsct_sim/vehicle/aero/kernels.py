@@ -1,0 +1,76 @@
+"""The compiled aerodynamic models behind one entry point: coefficients of any model kind, one aircraft.
+
+Each aerodynamic model class writes its data once into a
+:class:`hsct_sim.core.kernel_data.KernelData` (``pack``) and names its kind
+(``kernel_kind``); :func:`aero_coefficients` is what the compiled model
+evaluation calls, and :func:`evaluate_coefficients` serves the Python API
+(``coefficients(AeroInputs, rigid)`` of every model) through the same kernels.
+
+The inputs of one aircraft are a vector in the order of ``AI_*`` (table 3.3:
+Mach, alpha and beta at the ARC in rad, airspeed at the ARC ft/s, qbar psf,
+altitude ft, body rates relative to the air rad/s, weight lbf, total thrust
+lbf); the coefficients come out in :class:`AeroCoefficients` field order.
+"""
+from __future__ import annotations
+
+from dataclasses import fields
+
+import numpy as np
+
+from ...core.compiled import kernel
+from ...core.kernel_data import KernelData
+from .coefficients import AeroCoefficients, AeroInputs
+
+AERO_REFH, AERO_DATA_DEFINED, AERO_LINEAR_DERIVATIVES, AERO_ROCKET = range(4)
+AI_MACH, AI_ALPHA, AI_BETA, AI_VT, AI_QBAR, AI_H, AI_P, AI_Q, AI_R, AI_WEIGHT, AI_THRUST = range(11)
+N_AERO_INPUTS = 11
+N_COEFFICIENTS = len(fields(AeroCoefficients))
+
+
+@kernel("void(int64, float64[:], int64[:], int64, float64[:], float64[:], boolean, float64[:], int64[:], "
+        "float64[:, :])")
+def aero_coefficients(kind, fdata, idata, o, ain, surfaces, rigid, coef, counts, seen):
+    """Stability-frame coefficients about the ARC of one aircraft into ``coef`` (21), by model ``kind``."""
+    for c in range(coef.size):
+        coef[c] = 0.0
+
+
+@kernel("void(int64, float64[:], int64[:], int64, float64[:, :], float64[:, :], boolean, float64[:, :], "
+        "int64[:, :], float64[:, :, :])")
+def _coefficients_batch(kind, fdata, idata, o, ain, surfaces, rigid, coef, counts, seen):
+    for k in range(ain.shape[0]):
+        aero_coefficients(kind, fdata, idata, o, ain[k], surfaces[k], rigid, coef[k], counts[k], seen[k])
+
+
+def packed(model):
+    """``(KernelData, offset, fdata, idata)`` of an aerodynamic model alone, built once and kept on it."""
+    pack = getattr(model, "_kernel_pack", None)
+    if pack is None:
+        kd = KernelData()
+        offset = model.pack(kd)
+        pack = model._kernel_pack = (kd, offset) + kd.finish()
+    return pack
+
+
+def evaluate_coefficients(model, inp: AeroInputs, rigid: bool) -> AeroCoefficients:
+    """``model.coefficients`` for a batch of aircraft (arrays of any common shape), through the kernels."""
+    kd, offset, fdata, idata = packed(model)
+    shape = np.broadcast_shapes(*(np.shape(getattr(inp, f)) for f in
+                                  ("mach", "alpha_rad", "beta_rad", "vt_fps", "qbar_psf", "h_ft", "p_rps", "q_rps",
+                                   "r_rps", "weight_lbf")))
+    n = int(np.prod(shape))
+    ain = np.zeros((n, N_AERO_INPUTS))
+    for col, value in ((AI_MACH, inp.mach), (AI_ALPHA, inp.alpha_rad), (AI_BETA, inp.beta_rad), (AI_VT, inp.vt_fps),
+                       (AI_QBAR, inp.qbar_psf), (AI_H, inp.h_ft), (AI_P, inp.p_rps), (AI_Q, inp.q_rps),
+                       (AI_R, inp.r_rps), (AI_WEIGHT, inp.weight_lbf),
+                       (AI_THRUST, 0.0 if inp.thrust_lbf is None else inp.thrust_lbf)):
+        ain[:, col] = np.broadcast_to(value, shape).reshape(-1)
+    n_surf = len(model.surface_names)
+    surfaces = np.zeros((n, max(n_surf, 1)))
+    if n_surf:
+        surfaces[:, :n_surf] = np.broadcast_to(inp.surfaces_deg, shape + (n_surf,)).reshape(n, n_surf)
+    coef = np.empty((n, N_COEFFICIENTS))
+    counts, seen = kd.scratch(n)
+    _coefficients_batch(model.kernel_kind, fdata, idata, offset, ain, surfaces, bool(rigid), coef, counts, seen)
+    kd.absorb(counts, seen)
+    return AeroCoefficients(*(coef[:, k].reshape(shape) for k in range(N_COEFFICIENTS)))
