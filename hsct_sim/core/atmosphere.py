@@ -126,31 +126,43 @@ def _check_altitude(h):
 _R0_FT = R0_M / _FT_M
 
 
+@kernel("void(float64, float64[:])")
+def atmosphere_point(h_ft, out):
+    """The standard's layer model at one altitude (ft); ``out[:7]`` gets the fields of :class:`Atmosphere` in order.
+
+    No range check: callers check the altitude (:func:`atmosphere` raises; the compiled model reports it).
+    """
+    n_layers = _H_BASE_M.size
+    h_geo_m = _R0_FT * h_ft / (_R0_FT + h_ft) * _FT_M
+    i = 0
+    while i + 1 < n_layers and _H_BASE_M[i + 1] <= h_geo_m:
+        i += 1
+    dh = h_geo_m - _H_BASE_M[i]
+    tb = _T_BASE_K[i]
+    t = tb + _LAPSE_K_M[i] * dh
+    if _ISOTHERMAL[i]:
+        p = _P_BASE_PA[i] * np.exp(-G0 * dh / (R_AIR * tb))
+    else:
+        p = _P_BASE_PA[i] * (tb / t) ** _EXPONENT[i]
+    rho_e = p / (R_AIR * t) / _KGM3_PER_SLUGFT3
+    mu_e = _SUTH_BETA * t ** 1.5 / (t + _SUTH_S) / _KGMS_PER_SLUGFTS
+    out[0] = t * _R_PER_K
+    out[1] = p / _PA_PER_PSF
+    out[2] = rho_e
+    out[3] = np.sqrt(GAMMA * R_AIR * t) / _FT_M
+    out[4] = rho_e / RHO_SL_SLUGFT3
+    out[5] = mu_e
+    out[6] = mu_e / rho_e
+
+
 @kernel("void(float64[:], float64[:, :])")
 def _atmosphere_kernel(h_ft, out):
-    """The standard's layer model at each altitude; ``out`` rows are the fields of :class:`Atmosphere`."""
-    n_layers = _H_BASE_M.size
+    """:func:`atmosphere_point` at each altitude; ``out`` rows are the fields of :class:`Atmosphere`."""
+    point = np.empty(7)
     for k in range(h_ft.size):
-        h_geo_m = _R0_FT * h_ft[k] / (_R0_FT + h_ft[k]) * _FT_M
-        i = 0
-        while i + 1 < n_layers and _H_BASE_M[i + 1] <= h_geo_m:
-            i += 1
-        dh = h_geo_m - _H_BASE_M[i]
-        tb = _T_BASE_K[i]
-        t = tb + _LAPSE_K_M[i] * dh
-        if _ISOTHERMAL[i]:
-            p = _P_BASE_PA[i] * np.exp(-G0 * dh / (R_AIR * tb))
-        else:
-            p = _P_BASE_PA[i] * (tb / t) ** _EXPONENT[i]
-        rho_e = p / (R_AIR * t) / _KGM3_PER_SLUGFT3
-        mu_e = _SUTH_BETA * t ** 1.5 / (t + _SUTH_S) / _KGMS_PER_SLUGFTS
-        out[0, k] = t * _R_PER_K
-        out[1, k] = p / _PA_PER_PSF
-        out[2, k] = rho_e
-        out[3, k] = np.sqrt(GAMMA * R_AIR * t) / _FT_M
-        out[4, k] = rho_e / RHO_SL_SLUGFT3
-        out[5, k] = mu_e
-        out[6, k] = mu_e / rho_e
+        atmosphere_point(h_ft[k], point)
+        for j in range(7):
+            out[j, k] = point[j]
 
 
 def atmosphere(h_ft) -> Atmosphere:
