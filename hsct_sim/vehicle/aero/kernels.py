@@ -20,6 +20,7 @@ import numpy as np
 from ...core.compiled import kernel
 from ...core.kernel_data import KernelData
 from .coefficients import AeroCoefficients, AeroInputs
+from .refh import refh_coefficients
 
 AERO_REFH, AERO_DATA_DEFINED, AERO_LINEAR_DERIVATIVES, AERO_ROCKET = range(4)
 AI_MACH, AI_ALPHA, AI_BETA, AI_VT, AI_QBAR, AI_H, AI_P, AI_Q, AI_R, AI_WEIGHT, AI_THRUST = range(11)
@@ -31,8 +32,11 @@ N_COEFFICIENTS = len(fields(AeroCoefficients))
         "float64[:, :])")
 def aero_coefficients(kind, fdata, idata, o, ain, surfaces, rigid, coef, counts, seen):
     """Stability-frame coefficients about the ARC of one aircraft into ``coef`` (21), by model ``kind``."""
-    for c in range(coef.size):
-        coef[c] = 0.0
+    if kind == AERO_REFH:
+        refh_coefficients(fdata, idata, o, ain, surfaces, rigid, coef, counts, seen)
+    else:
+        for c in range(coef.size):
+            coef[c] = np.nan
 
 
 @kernel("void(int64, float64[:], int64[:], int64, float64[:, :], float64[:, :], boolean, float64[:, :], "

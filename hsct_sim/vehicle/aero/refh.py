@@ -26,7 +26,7 @@ The forward aerodynamic-center shift of the flexible wing is then added as
 Tables that share the same axes are stacked at load time so that one
 interpolation index computation serves all of them (the model is called four
 times per RK4 step for a whole batch of aircraft); the build-up from the
-looked-up values is a compiled kernel.
+looked-up values is a compiled kernel, :func:`refh_coefficients`, one aircraft per call.
 """
 from __future__ import annotations
 
@@ -34,6 +34,7 @@ import numpy as np
 import yaml
 
 from ...core.compiled import kernel
+from ...core.kernel_data import KernelData, stack_lookup
 from ...core.tables import DataFileError, Table, TableStack
 from .coefficients import UNSTEADY_LAT, UNSTEADY_LONG, AeroCoefficients, AeroInputs
 
@@ -80,6 +81,7 @@ class RefHAero:
     """Reference H surrogate aerodynamics; see the module docstring for the build-up."""
 
     surface_names = SURFACES
+    kernel_kind = 0       # AERO_REFH of hsct_sim.vehicle.aero.kernels
 
     def __init__(self, tables: dict[str, Table], reference: dict, flex_groups: dict[str, str],
                  source: str = ""):
@@ -180,77 +182,91 @@ class RefHAero:
                 "mach_qbar": self._flex_stack.out_of_range_count}
 
     def coefficients(self, inp: AeroInputs, rigid: bool) -> AeroCoefficients:
-        """Stability-frame coefficients about the ARC for a batch of aircraft."""
-        shape = np.shape(inp.mach)
-        mach = np.asarray(inp.mach, dtype=float).reshape(-1)
-        alpha = np.asarray(inp.alpha_rad, dtype=float).reshape(-1)
-        beta = np.asarray(inp.beta_rad, dtype=float).reshape(-1)
-        vt = np.maximum(np.asarray(inp.vt_fps, dtype=float).reshape(-1), 1.0)
-        p = np.asarray(inp.p_rps, dtype=float).reshape(-1)
-        q = np.asarray(inp.q_rps, dtype=float).reshape(-1)
-        r = np.asarray(inp.r_rps, dtype=float).reshape(-1)
-        defl = np.asarray(inp.surfaces_deg, dtype=float).reshape(-1, len(SURFACES))
+        """Stability-frame coefficients about the ARC for a batch of aircraft (through :func:`refh_coefficients`)."""
+        from .kernels import evaluate_coefficients   # the dispatcher imports this module's kernel
+        return evaluate_coefficients(self, inp, rigid)
 
-        m1 = self._mach_stack(mach)                      # (n, k1)
-        alpha_deg = np.degrees(alpha)
-        if rigid:
-            fx = np.ones((mach.size, len(FLEX_TABLES)))
-            alpha_eff = alpha_deg
-        else:
-            fx = self._flex_stack(mach, np.asarray(inp.qbar_psf, dtype=float).reshape(-1))
-            alpha0 = m1[:, self._mach_stack.column["alpha0_deg"]]
-            alpha_eff = alpha0 + fx[:, self._flex_stack.column["flex_CLalpha_ratio"]] * (alpha_deg - alpha0)
-        a2 = self._alpha_stack(mach, alpha_eff)          # (n, 12)
-        out = np.empty((mach.size, len(AeroCoefficients.__dataclass_fields__)))
-        _build_up(m1, a2, fx, alpha, beta, vt, p, q, r, np.array(defl), self._incr_cols, self._unsteady_cols,
-                  self._mach_cols, self._le_mask, self._flex_surface_cols,
-                  self._flex_stack.column["flex_ac_shift_pmac"], rigid, self.b_ft, self.cbar_ft, out)
-        return AeroCoefficients(*(out[:, k].reshape(shape) for k in range(out.shape[1])))
+    def pack(self, kd: KernelData) -> int:
+        """Write the stacks and the build-up's column maps into ``kd``; the header layout is ``_H_*``."""
+        header = kd.ints([0] * _H_SIZE)
+        kd.set_int(header + _H_FLOATS, kd.floats([self.b_ft, self.cbar_ft]))
+        kd.set_int(header + _H_MACH, kd.table_stack(self._mach_stack))
+        kd.set_int(header + _H_ALPHA, kd.table_stack(self._alpha_stack))
+        kd.set_int(header + _H_FLEX, kd.table_stack(self._flex_stack))
+        kd.set_int(header + _H_INTS, kd.ints(np.concatenate([
+            self._incr_cols.reshape(-1), self._unsteady_cols, self._mach_cols, self._flex_surface_cols,
+            self._le_mask.astype(np.int64),
+            [self._flex_stack.column["flex_ac_shift_pmac"], len(self._mach_stack.names), len(self._alpha_stack.names),
+             len(FLEX_TABLES), self._mach_stack.column["alpha0_deg"], self._flex_stack.column["flex_CLalpha_ratio"]]])))
+        return header
 
 
-@kernel("void(float64[:, :], float64[:, :], float64[:, :], float64[:], float64[:], float64[:], float64[:], "
-        "float64[:], float64[:], float64[:, :], int64[:, :], int64[:], int64[:], float64[:], int64[:], int64, "
-        "boolean, float64, float64, float64[:, :])")
-def _build_up(m1, a2, fx, alpha, beta, vt, p, q, r, defl, incr_cols, unsteady_cols, mach_cols, le_mask,
-              flex_surface_cols, shift_col, rigid, b_ft, cbar_ft, out):
-    """The coefficient build-up (module docstring) from the looked-up tables; ``out`` in AeroCoefficients order.
+# Header of a packed RefHAero in idata: offsets of its floats (b, cbar), its three stacks, and its int maps:
+# incr_cols (6 x 19), unsteady_cols (15), mach_cols (4: alpha0, le_flap_dK, CL_q, Cm_q), flex_surface_cols (19),
+# le_mask (19), then shift column, stack widths (mach, alpha, flex), alpha0 column, CLalpha-ratio column.
+_H_FLOATS, _H_MACH, _H_ALPHA, _H_FLEX, _H_INTS, _H_SIZE = range(6)
+_N_SURF, _N_UNSTEADY = len(SURFACES), len(UNSTEADY_TABLES)
+_I_UNSTEADY = 6 * _N_SURF
+_I_MACH_COLS = _I_UNSTEADY + _N_UNSTEADY
+_I_FLEX_COLS = _I_MACH_COLS + 4
+_I_LE = _I_FLEX_COLS + _N_SURF
+_I_TAIL = _I_LE + _N_SURF
 
-    m1: the (mach) stack; a2: the (mach, alpha_eff) stack in BASIC, LATERAL_STATIC,
-    RATE_ALPHA order; fx: the (mach, qbar) flex stack (unused when rigid).
+
+@kernel("void(float64[:], int64[:], int64, float64[:], float64[:], boolean, float64[:], int64[:], float64[:, :])")
+def refh_coefficients(fdata, idata, o, ain, defl, rigid, out, counts, seen):
+    """The coefficient build-up of one aircraft (module docstring) into ``out``, in AeroCoefficients order.
+
+    ``ain``: the inputs in the order of :mod:`hsct_sim.vehicle.aero.kernels` (Mach, alpha, beta, VT, qbar, h,
+    p, q, r, ...); ``defl``: the 19 surfaces (deg).
     """
-    n_surf = defl.shape[1]
-    d_sum = np.empty(6)
-    for k in range(m1.shape[0]):
-        CL_b, CD_b, Cm_b = a2[k, 0], a2[k, 1], a2[k, 2]
-        # Signed deflections for lift/moments/side force; |deflection| for drag.
-        d_cd = 0.0
+    f0, ii = idata[o + _H_FLOATS], idata[o + _H_INTS]
+    b_ft, cbar_ft = fdata[f0], fdata[f0 + 1]
+    shift_col, n_mach, n_alpha, n_flex = idata[ii + _I_TAIL], idata[ii + _I_TAIL + 1], idata[ii + _I_TAIL + 2], \
+        idata[ii + _I_TAIL + 3]
+    alpha0_col, clalpha_col = idata[ii + _I_TAIL + 4], idata[ii + _I_TAIL + 5]
+    mach, alpha, beta = ain[0], ain[1], ain[2]
+    vt = max(ain[3], 1.0)
+    p, q, r = ain[6], ain[7], ain[8]
+    m1, a2, fx = np.empty(n_mach), np.empty(n_alpha), np.ones(n_flex)
+    stack_lookup(fdata, idata, idata[o + _H_MACH], mach, 0.0, 0.0, m1, counts, seen)
+    alpha_deg = np.degrees(alpha)
+    alpha_eff = alpha_deg
+    if not rigid:
+        stack_lookup(fdata, idata, idata[o + _H_FLEX], mach, ain[4], 0.0, fx, counts, seen)
+        alpha0 = m1[alpha0_col]
+        alpha_eff = alpha0 + fx[clalpha_col] * (alpha_deg - alpha0)
+    stack_lookup(fdata, idata, idata[o + _H_ALPHA], mach, alpha_eff, 0.0, a2, counts, seen)
+    CL_b, CD_b, Cm_b = a2[0], a2[1], a2[2]
+    # Signed deflections for lift/moments/side force; |deflection| for drag.
+    d_cd = 0.0
+    d_sum = np.zeros(6)
+    le_defl = 0.0
+    for s_ in range(_N_SURF):
+        factor = 1.0
+        flex_col = idata[ii + _I_FLEX_COLS + s_]
+        if not rigid and flex_col < n_flex:
+            factor = fx[flex_col]
+        d = defl[s_]
         for c in range(6):
-            d_sum[c] = 0.0
-        le_defl = 0.0
-        for s_ in range(n_surf):
-            factor = 1.0
-            if not rigid and flex_surface_cols[s_] < fx.shape[1]:
-                factor = fx[k, flex_surface_cols[s_]]
-            d = defl[k, s_]
-            for c in range(6):
-                d_sum[c] += m1[k, incr_cols[c, s_]] * factor * d
-            d_cd += m1[k, incr_cols[0, s_]] * factor * abs(d)
-            le_defl += d * le_mask[s_]
-        d_cd += m1[k, mach_cols[1]] * CL_b * CL_b * le_defl
-        cos_a, sin_a = np.cos(alpha[k]), np.sin(alpha[k])
-        half_b = b_ft / (2.0 * vt[k])
-        p_hat = (p[k] * cos_a + r[k] * sin_a) * half_b
-        r_hat = (r[k] * cos_a - p[k] * sin_a) * half_b
-        q_hat = q[k] * cbar_ft / (2.0 * vt[k])
-        cm = Cm_b + d_sum[4] + m1[k, mach_cols[3]] * q_hat
-        if not rigid:
-            # Lift acting further forward than on the rigid airframe: nose-up about the ARC.
-            cm = cm - 0.01 * fx[k, shift_col] * CL_b
-        out[k, 0] = CD_b + d_cd
-        out[k, 1] = a2[k, 3] * beta[k] + d_sum[1] + a2[k, 6] * p_hat + a2[k, 9] * r_hat
-        out[k, 2] = CL_b + d_sum[2] + m1[k, mach_cols[2]] * q_hat
-        out[k, 3] = a2[k, 4] * beta[k] + d_sum[3] + a2[k, 7] * p_hat + a2[k, 10] * r_hat
-        out[k, 4] = cm
-        out[k, 5] = a2[k, 5] * beta[k] + d_sum[5] + a2[k, 8] * p_hat + a2[k, 11] * r_hat
-        for j in range(unsteady_cols.size):
-            out[k, 6 + j] = m1[k, unsteady_cols[j]]
+            d_sum[c] += m1[idata[ii + c * _N_SURF + s_]] * factor * d
+        d_cd += m1[idata[ii + s_]] * factor * abs(d)
+        le_defl += d * float(idata[ii + _I_LE + s_])
+    d_cd += m1[idata[ii + _I_MACH_COLS + 1]] * CL_b * CL_b * le_defl
+    cos_a, sin_a = np.cos(alpha), np.sin(alpha)
+    half_b = b_ft / (2.0 * vt)
+    p_hat = (p * cos_a + r * sin_a) * half_b
+    r_hat = (r * cos_a - p * sin_a) * half_b
+    q_hat = q * cbar_ft / (2.0 * vt)
+    cm = Cm_b + d_sum[4] + m1[idata[ii + _I_MACH_COLS + 3]] * q_hat
+    if not rigid:
+        # Lift acting further forward than on the rigid airframe: nose-up about the ARC.
+        cm = cm - 0.01 * fx[shift_col] * CL_b
+    out[0] = CD_b + d_cd
+    out[1] = a2[3] * beta + d_sum[1] + a2[6] * p_hat + a2[9] * r_hat
+    out[2] = CL_b + d_sum[2] + m1[idata[ii + _I_MACH_COLS + 2]] * q_hat
+    out[3] = a2[4] * beta + d_sum[3] + a2[7] * p_hat + a2[10] * r_hat
+    out[4] = cm
+    out[5] = a2[5] * beta + d_sum[5] + a2[8] * p_hat + a2[11] * r_hat
+    for j in range(_N_UNSTEADY):
+        out[6 + j] = m1[idata[ii + _I_UNSTEADY + j]]
