@@ -110,7 +110,8 @@ def geopotential_altitude_ft(h_ft):
     return r0_ft * h / (r0_ft + h)
 
 
-def _check_altitude(h):
+def check_altitude(h):
+    """Raise ValueError, naming the first, if any altitude (ft) is NaN or outside the table's range."""
     bad = ~((h >= H_MIN_FT) & (h <= H_MAX_FT))  # the comparison is False for NaN
     if np.any(bad):
         first = float(h[bad].ravel()[0]) if h.ndim else float(h)
@@ -174,7 +175,7 @@ def atmosphere(h_ft) -> Atmosphere:
     of the report's table (section 7.1); outside it, or for NaN, ValueError.
     """
     h = np.asarray(h_ft, dtype=float)
-    _check_altitude(h)
+    check_altitude(h)
     out = np.empty((7, h.size))
     _atmosphere_kernel(np.array(h).reshape(-1), out)   # a copy: the kernel takes a writable array
     # `[()]` turns 0-d arrays into numpy scalars and leaves n-d arrays alone.

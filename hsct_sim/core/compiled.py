@@ -8,19 +8,61 @@ naming it.
 """
 from __future__ import annotations
 
+import hashlib
+import os
+from pathlib import Path
+
 import numba
+
+
+_KERNEL_LAYERS = ("core", "vehicle", "sim")
+
+
+def _cache_dir() -> str:
+    """Where compiled kernels are cached: a folder per version of the package's source.
+
+    numba checks a cached kernel against its own file only, not against the kernels it calls
+    in other files, so a changed engine kernel would leave a stale model kernel in the cache.
+    Keying the folder by the hash of the source files of the layers that hold kernels makes any
+    change there recompile everything once.  Under ``NUMBA_CACHE_DIR`` if set, else ``~/.cache/hsct_sim/numba``.
+    """
+    package = Path(__file__).resolve().parent.parent
+    digest = hashlib.sha1()
+    for path in sorted(p for layer in _KERNEL_LAYERS for p in (package / layer).rglob("*.py")):
+        digest.update(path.relative_to(package).as_posix().encode())
+        digest.update(path.read_bytes())
+    root = os.environ.get("NUMBA_CACHE_DIR") or os.path.join(Path.home(), ".cache", "hsct_sim", "numba")
+    return os.path.join(root, digest.hexdigest()[:16])
+
+
+numba.config.CACHE_DIR = _cache_dir()
 
 
 class KernelCompileError(RuntimeError):
     """A physics kernel could not be compiled."""
 
 
-def kernel(signature: str):
-    """``@kernel("void(float64[:], float64[:, :])")``: compile the function now, cached, without the GIL."""
+def kernel(signature: str, parallel: bool = False):
+    """``@kernel("void(float64[:], float64[:, :])")``: compile the function now, cached, without the GIL.
+
+    ``parallel``: the kernel's ``numba.prange`` loops run on all cores (batches of aircraft).
+    """
     def compile_(fn):
         try:
-            return numba.njit(signature, cache=True, nogil=True, error_model="numpy")(fn)
+            return numba.njit(signature, cache=True, nogil=True, error_model="numpy", parallel=parallel)(fn)
         except Exception as exc:
             raise KernelCompileError(f"numba could not compile the kernel {fn.__module__}.{fn.__qualname__} "
                                      f"({signature}): {exc}") from exc
     return compile_
+
+
+def elementwise(fn):
+    """A pure formula on floats, compiled for whatever it is called with (floats in kernels, arrays from Python).
+
+    For the few formulas both the kernels and the NumPy-level API evaluate (the Earth's figure and
+    gravitation): one source, compiled per argument type on first use and cached like the kernels.
+    """
+    try:
+        return numba.njit(cache=True, nogil=True, error_model="numpy")(fn)
+    except Exception as exc:   # pragma: no cover - numba rejects the decorator only on a broken install
+        raise KernelCompileError(f"numba could not wrap {fn.__module__}.{fn.__qualname__}: {exc}") from exc

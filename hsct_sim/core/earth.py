@@ -38,6 +38,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .compiled import elementwise
 from .config_io import check_keys, has_number, number, require
 from .tables import DataFileError
 from .units import FT_M
@@ -59,6 +60,7 @@ KINDS = ("round", "flat", "wgs84")
 
 # ---------------------------------------------------------------- pure functions (any consistent length unit)
 
+@elementwise
 def radii_of_curvature(lat, a, e2):
     """(M, N): meridian and prime-vertical radii of curvature at geodetic latitude ``lat`` (rad), units of ``a``."""
     w2 = 1.0 - e2 * np.sin(lat) ** 2
@@ -66,6 +68,7 @@ def radii_of_curvature(lat, a, e2):
     return n * (1.0 - e2) / w2, n
 
 
+@elementwise
 def geodetic_to_ecef(lat, lon, h, a, e2):
     """Earth-centred Earth-fixed (x, y, z) of geodetic latitude, longitude (rad) and height ``h`` (units of ``a``)."""
     _, n = radii_of_curvature(lat, a, e2)
@@ -97,6 +100,7 @@ def ecef_to_geodetic(x, y, z, a, e2, iterations: int = 3):
     return lat, np.arctan2(y, x), h
 
 
+@elementwise
 def j2_gravitation_ecef(x, y, z, gm, a, j2):
     """Gravitational acceleration (gx, gy, gz) of the J2 potential at ECEF (x, y, z).
 
@@ -119,6 +123,7 @@ def j2_potential(x, y, z, gm, a, j2):
     return gm / r * (1.0 - 0.5 * j2 * a * a / r2 * (3.0 * z * z / r2 - 1.0))
 
 
+@elementwise
 def j2_gravity_ned(lat, h, a, e2, gm, j2):
     """(g_north, g_down) of the J2 gravitation in the local geodetic NED frame at (lat, h); no east component.
 
@@ -131,6 +136,7 @@ def j2_gravity_ned(lat, h, a, e2, gm, j2):
     return -s * gx + c * gz, -c * gx - s * gz
 
 
+@elementwise
 def inverse_square_gravity(h, g0, radius):
     """Eq. [RH 2.6]: g0 (RE / (RE + h))^2."""
     return g0 * (radius / (radius + h)) ** 2

@@ -56,36 +56,43 @@ def generalized_accelerations(vel, rates, mass_slug, inertia_slugft2, f_applied,
     return vdot, m_total
 
 
+@kernel("void(float64[:], float64[:], float64, float64[:, :], float64[:], float64[:, :], float64[:, :], float64[:], "
+        "float64[:], float64[:], float64[:, :])")
+def accelerations_one(vel, rates, m, inertia, f_applied, m_inertial, m_apparent, correction, earth, vdot, m_total):
+    """One aircraft of :func:`generalized_accelerations`: {V_dot} into ``vdot`` (6), [M] into ``m_total`` (6, 6)."""
+    rhs = np.empty(6)
+    a = np.empty((6, 6))
+    u, v, w = vel[0], vel[1], vel[2]
+    p, q, r = rates[0], rates[1], rates[2]
+    pt, qt, rt = p + earth[0], q + earth[1], r + earth[2]
+    hx = inertia[0, 0] * p + inertia[0, 1] * q + inertia[0, 2] * r
+    hy = inertia[1, 0] * p + inertia[1, 1] * q + inertia[1, 2] * r
+    hz = inertia[2, 0] * p + inertia[2, 1] * q + inertia[2, 2] * r
+    rhs[0] = -m * (qt * w - rt * v)                                              # [RH 2.14]
+    rhs[1] = -m * (rt * u - pt * w)
+    rhs[2] = -m * (pt * v - qt * u)
+    rhs[3] = -(q * hz - r * hy)
+    rhs[4] = -(r * hx - p * hz)
+    rhs[5] = -(p * hy - q * hx)
+    for i in range(6):
+        rhs[i] += f_applied[i]
+        for j in range(6):
+            rhs[i] -= m_apparent[i, j] * correction[j]
+            a[i, j] = m_inertial[i, j] + m_apparent[i, j]                       # [RH 2.28]
+            m_total[i, j] = a[i, j]
+    if np.all(np.isfinite(a)) and np.all(np.isfinite(rhs)):
+        vdot[:] = np.linalg.solve(a, rhs)                                        # [RH 2.29], LAPACK gesv
+    else:   # as numpy's solve does: a non-finite input gives non-finite accelerations, for the caller to see
+        vdot[:] = np.nan
+
+
 @kernel("void(float64[:, :], float64[:, :], float64[:], float64[:, :, :], float64[:, :], float64[:, :, :], "
         "float64[:, :, :], float64[:, :], float64[:, :], float64[:, :], float64[:, :, :])")
 def _accelerations_kernel(vel, rates, mass, inertia, f_applied, m_inertial, m_apparent, correction, earth, vdot,
                           m_total):
-    rhs = np.empty(6)
-    a = np.empty((6, 6))
     for k in range(vel.shape[0]):
-        u, v, w = vel[k, 0], vel[k, 1], vel[k, 2]
-        p, q, r = rates[k, 0], rates[k, 1], rates[k, 2]
-        pt, qt, rt = p + earth[k, 0], q + earth[k, 1], r + earth[k, 2]
-        m = mass[k]
-        hx = inertia[k, 0, 0] * p + inertia[k, 0, 1] * q + inertia[k, 0, 2] * r
-        hy = inertia[k, 1, 0] * p + inertia[k, 1, 1] * q + inertia[k, 1, 2] * r
-        hz = inertia[k, 2, 0] * p + inertia[k, 2, 1] * q + inertia[k, 2, 2] * r
-        rhs[0] = -m * (qt * w - rt * v)                                              # [RH 2.14]
-        rhs[1] = -m * (rt * u - pt * w)
-        rhs[2] = -m * (pt * v - qt * u)
-        rhs[3] = -(q * hz - r * hy)
-        rhs[4] = -(r * hx - p * hz)
-        rhs[5] = -(p * hy - q * hx)
-        for i in range(6):
-            rhs[i] += f_applied[k, i]
-            for j in range(6):
-                rhs[i] -= m_apparent[k, i, j] * correction[k, j]
-                a[i, j] = m_inertial[k, i, j] + m_apparent[k, i, j]                   # [RH 2.28]
-                m_total[k, i, j] = a[i, j]
-        if np.all(np.isfinite(a)) and np.all(np.isfinite(rhs)):
-            vdot[k] = np.linalg.solve(a, rhs)                                        # [RH 2.29], LAPACK gesv
-        else:   # as numpy's solve does: a non-finite input gives non-finite accelerations, for the caller to see
-            vdot[k] = np.nan
+        accelerations_one(vel[k], rates[k], mass[k], inertia[k], f_applied[k], m_inertial[k], m_apparent[k],
+                          correction[k], earth[k], vdot[k], m_total[k])
 
 
 def gravity_force_body(mass_slug, g_ned_fps2, phi, theta, t_bv_m) -> np.ndarray:

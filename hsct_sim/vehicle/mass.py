@@ -17,6 +17,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..core.compiled import kernel
+from ..core.kernel_data import KernelData
+
 from ..core.config_io import InputWarning, check_keys, has_number, number, require, require_mapping
 from ..core.rigid_body import inertial_mass_matrix
 from ..core.tables import DataFileError
@@ -264,6 +267,21 @@ class MassModel:
             at_start = _interpolated(sets, initial.weight_lbf)
             self._offsets = {k: getattr(initial, k) - float(at_start[k]) for k in _INTERPOLATED}
 
+    def pack(self, kd: KernelData) -> int:
+        """Write the mass model into ``kd`` for :func:`mass_at`; returns the offset of its header (``_MH_*``)."""
+        ini = self.initial
+        constant = [ini.weight_lbf, ini.mass_slug, *self._inertia.reshape(-1), *self._cg, *self._r_arc, ini.xcg_pmac]
+        header = kd.ints([int(self.variable), kd.floats(constant), 0, 0])
+        if self.variable:
+            ordered = sorted((s for s in self._sets.values() if s.weight_interpolation), key=lambda s: s.weight_lbf)
+            g = self._geometry
+            kd.set_int(header + _MH_SETS, len(ordered))
+            kd.set_int(header + _MH_VARIABLE_FLOATS, kd.floats(
+                [self.dry_mass_slug, self._g0, g.lemac_bs_in, g.cbar_ft, g.arc_bs_in, g.arc_bl_in, g.arc_wl_in]
+                + [self._offsets[k] for k in _INTERPOLATED] + [s.weight_lbf for s in ordered]
+                + [getattr(s, k) for k in _INTERPOLATED for s in ordered]))
+        return header
+
     def at(self, propellant_slug) -> MassState:
         """Mass properties with ``propellant_slug`` (n,) on board (ignored for a constant-mass vehicle)."""
         propellant_slug = np.asarray(propellant_slug, dtype=float)
@@ -280,3 +298,59 @@ class MassModel:
         inertia = _inertia_tensor(p["ixx_slugft2"], p["iyy_slugft2"], p["izz_slugft2"], p["ixz_slugft2"])
         return MassState(weight, mass, inertia, np.stack([xcg_bs, p["ycg_bl_in"], p["zcg_wl_in"]], axis=-1), r_arc,
                          p["xcg_pmac"], inertial_mass_matrix(mass, inertia))
+
+
+# Header of a packed MassModel in idata: variable flag, offset of the constant properties (MS_* order), number of
+# weight-interpolation sets, offset of the variable model's floats: dry mass, g0, LEMAC station, cbar, ARC
+# (bs, bl, wl), the start offsets of the seven interpolated quantities, the set weights, then per quantity the
+# sets' values.
+_MH_VARIABLE, _MH_CONSTANT, _MH_SETS, _MH_VARIABLE_FLOATS = range(4)
+# mass_at's output: weight (lbf), mass (slug), inertia tensor (9, row-major, slug-ft^2), CG (bs, bl, wl in),
+# CG-to-ARC vector (ft, body axes), CG (%MAC).
+MS_WEIGHT, MS_MASS, MS_INERTIA, MS_CG, MS_R_ARC, MS_XCG_PMAC, MS_SIZE = 0, 1, 2, 11, 14, 17, 18
+
+
+@kernel("void(float64[:], int64[:], int64, float64, float64[:])")
+def mass_at(fdata, idata, o, propellant_slug, out):
+    """Mass properties of one aircraft with ``propellant_slug`` on board into ``out`` (``MS_*``), section 5.2.
+
+    Constant unless the vehicle burns what it carries; then CG and inertias are linear in gross weight between
+    the weight-interpolation sets (clamped, as np.interp), shifted by their offsets at the start
+    (:class:`MassModel`).
+    """
+    c0 = idata[o + _MH_CONSTANT]
+    for i in range(MS_SIZE):
+        out[i] = fdata[c0 + i]
+    if not idata[o + _MH_VARIABLE]:
+        return
+    f0, n_sets = idata[o + _MH_VARIABLE_FLOATS], idata[o + _MH_SETS]
+    mass = fdata[f0] + max(propellant_slug, 0.0)
+    weight = mass * fdata[f0 + 1]
+    lemac, cbar, arc_bs, arc_bl, arc_wl = fdata[f0 + 2], fdata[f0 + 3], fdata[f0 + 4], fdata[f0 + 5], fdata[f0 + 6]
+    offsets, weights = f0 + 7, f0 + 7 + 7
+    values = np.empty(7)
+    for q in range(7):
+        fp = weights + n_sets + q * n_sets
+        if weight <= fdata[weights]:
+            v = fdata[fp]
+        elif weight >= fdata[weights + n_sets - 1]:
+            v = fdata[fp + n_sets - 1]
+        else:
+            j = 0
+            while fdata[weights + j + 1] <= weight:
+                j += 1
+            slope = (fdata[fp + j + 1] - fdata[fp + j]) / (fdata[weights + j + 1] - fdata[weights + j])
+            v = slope * (weight - fdata[weights + j]) + fdata[fp + j]
+        values[q] = v + fdata[offsets + q]
+    xcg_pmac, ycg, zcg, ixx, iyy, izz, ixz = values[0], values[1], values[2], values[3], values[4], values[5], values[6]
+    xcg_bs = lemac + xcg_pmac / 100.0 * cbar * 12.0
+    out[MS_WEIGHT], out[MS_MASS] = weight, mass
+    for i in range(9):
+        out[MS_INERTIA + i] = 0.0
+    out[MS_INERTIA], out[MS_INERTIA + 4], out[MS_INERTIA + 8] = ixx, iyy, izz
+    out[MS_INERTIA + 2] = out[MS_INERTIA + 6] = -ixz
+    out[MS_CG], out[MS_CG + 1], out[MS_CG + 2] = xcg_bs, ycg, zcg
+    out[MS_R_ARC] = (xcg_bs - arc_bs) / 12.0                     # ARC ahead of the CG is +x
+    out[MS_R_ARC + 1] = (arc_bl - ycg) / 12.0
+    out[MS_R_ARC + 2] = -(arc_wl - zcg) / 12.0                   # ARC above the CG is -z
+    out[MS_XCG_PMAC] = xcg_pmac

@@ -109,69 +109,76 @@ def apparent_mass_matrix(c: AeroCoefficients, air: AirData, s_ft2, b_ft, cbar_ft
     return aero_forces_cg(c, air, s_ft2, b_ft, cbar_ft, r_arc_ft)[1]
 
 
-@kernel("void(float64[:, :], float64[:, :], float64[:], float64[:], float64[:], float64[:, :], "
-        "float64, float64, float64, float64[:, :], float64[:, :, :])")
-def _aero_kernel(coef, vel_arc, vt_arc, alpha, qbar, r_arc, s_ft2, b_ft, cbar_ft, force, out):
+@kernel("void(float64[:], float64[:], float64, float64, float64, float64[:], float64, float64, float64, "
+        "float64[:], float64[:, :])")
+def aero_forces_one(c, vel_arc, vt_arc, alpha, qbar, r_arc, s_ft2, b_ft, cbar_ft, force, out):
+    """One aircraft of :func:`aero_forces_cg`: steady force at the CG into ``force`` (6), [M]_A into ``out`` (6, 6)."""
     g_a = np.empty(6)
     g_b = np.empty(6)
     j = np.empty((6, 6))
+    u, v, w = vel_arc[0], vel_arc[1], vel_arc[2]
+    x, y, z = r_arc[0], r_arc[1], r_arc[2]
+    # d(alpha_dot_arf)/d{V_dot}, d(beta_dot_arf)/d{V_dot} from [RH 3.14-3.18]
+    uw2 = max(u * u + w * w, MIN_SPEED_FPS ** 2)
+    vt = max(vt_arc, MIN_SPEED_FPS)
+    vt2 = vt * vt
+    du = (1.0, 0.0, 0.0, 0.0, z, -y)                                                        # [RH 3.14]
+    dv = (0.0, 1.0, 0.0, -z, 0.0, x)
+    dw = (0.0, 0.0, 1.0, y, -x, 0.0)
+    kk = 1.0 / np.sqrt(uw2)
+    for i in range(6):
+        g_a[i] = (u * dw[i] - w * du[i]) / uw2                                              # [RH 3.15], [RH 3.17]
+        g_b[i] = kk * ((1.0 - v * v / vt2) * dv[i] - (v / vt2) * (u * du[i] + w * dw[i]))   # [RH 3.16], [RH 3.18]
+    qs = qbar * s_ft2
+    kc, kb = cbar_ft / (2.0 * vt), b_ft / (2.0 * vt)
+    ca, sa = np.cos(alpha), np.sin(alpha)
+    # steady flow, [RH 3.8-3.13]
+    fx, fy, fz = -c[_CD] * qs, c[_CY] * qs, -c[_CL] * qs                                    # [RH 3.8]
+    mx, my, mz = b_ft * c[_CLROLL] * qs, cbar_ft * c[_CM] * qs, b_ft * c[_CN] * qs
+    fbx, fbz = ca * fx - sa * fz, sa * fx + ca * fz                                         # [RH 3.9-3.10]
+    mbx, mbz = ca * mx - sa * mz, sa * mx + ca * mz                                         # [RH 3.11]
+    force[0], force[1], force[2] = fbx, fy, fbz
+    force[3] = mbx + (y * fbz - z * fy)                                                  # [RH 3.12-3.13]
+    force[4] = my + (z * fbx - x * fbz)
+    force[5] = mbz + (x * fy - y * fbx)
+    # unsteady flow
+    # stability to body axes, [RH 3.19-3.20], [RH 3.24-3.25]
+    cx_a, cx_q = c[_CL_ADOT] * sa - c[_CD_ADOT] * ca, c[_CL_QDOT] * sa - c[_CD_QDOT] * ca
+    cz_a, cz_q = -c[_CL_ADOT] * ca - c[_CD_ADOT] * sa, -c[_CL_QDOT] * ca - c[_CD_QDOT] * sa
+    roll_b, yaw_b = c[_CLROLL_BDOT] * ca - c[_CN_BDOT] * sa, c[_CLROLL_BDOT] * sa + c[_CN_BDOT] * ca
+    roll_p, yaw_p = c[_CLROLL_PDOT] * ca - c[_CN_PDOT] * sa, c[_CLROLL_PDOT] * sa + c[_CN_PDOT] * ca
+    roll_r, yaw_r = c[_CLROLL_RDOT] * ca - c[_CN_RDOT] * sa, c[_CLROLL_RDOT] * sa + c[_CN_RDOT] * ca
+    for i in range(6):
+        j[0, i] = qs * kc * cx_a * g_a[i]                                                   # [RH 3.21]
+        j[1, i] = qs * kb * c[_CY_BDOT] * g_b[i]                                            # [RH 3.22]
+        j[2, i] = qs * kc * cz_a * g_a[i]                                                   # [RH 3.23]
+        j[3, i] = qs * b_ft * kb * roll_b * g_b[i]                                          # [RH 3.26]
+        j[4, i] = qs * cbar_ft * kc * c[_CM_ADOT] * g_a[i]                                  # [RH 3.27]
+        j[5, i] = qs * b_ft * kb * yaw_b * g_b[i]                                           # [RH 3.28]
+    j[0, 4] += qs * kc ** 2 * cx_q
+    j[1, 3] += qs * kb ** 2 * c[_CY_PDOT]
+    j[1, 5] += qs * kb ** 2 * c[_CY_RDOT]
+    j[2, 4] += qs * kc ** 2 * cz_q
+    j[3, 3] += qs * b_ft * kb ** 2 * roll_p
+    j[3, 5] += qs * b_ft * kb ** 2 * roll_r
+    j[4, 4] += qs * cbar_ft * kc ** 2 * c[_CM_QDOT]
+    j[5, 3] += qs * b_ft * kb ** 2 * yaw_p
+    j[5, 5] += qs * b_ft * kb ** 2 * yaw_r
+    # Transfer to the CG, [RH 3.29-3.30]: M_cg = M_arc + r_arc x F; [M]_A is minus the Jacobian.
+    for i in range(6):
+        fx, fy, fz = j[0, i], j[1, i], j[2, i]
+        out[0, i], out[1, i], out[2, i] = -fx, -fy, -fz
+        out[3, i] = -(j[3, i] + (y * fz - z * fy))
+        out[4, i] = -(j[4, i] + (z * fx - x * fz))
+        out[5, i] = -(j[5, i] + (x * fy - y * fx))
+
+
+@kernel("void(float64[:, :], float64[:, :], float64[:], float64[:], float64[:], float64[:, :], "
+        "float64, float64, float64, float64[:, :], float64[:, :, :])")
+def _aero_kernel(coef, vel_arc, vt_arc, alpha, qbar, r_arc, s_ft2, b_ft, cbar_ft, force, out):
     for k in range(coef.shape[0]):
-        c = coef[k]
-        u, v, w = vel_arc[k, 0], vel_arc[k, 1], vel_arc[k, 2]
-        x, y, z = r_arc[k, 0], r_arc[k, 1], r_arc[k, 2]
-        # d(alpha_dot_arf)/d{V_dot}, d(beta_dot_arf)/d{V_dot} from [RH 3.14-3.18]
-        uw2 = max(u * u + w * w, MIN_SPEED_FPS ** 2)
-        vt = max(vt_arc[k], MIN_SPEED_FPS)
-        vt2 = vt * vt
-        du = (1.0, 0.0, 0.0, 0.0, z, -y)                                                        # [RH 3.14]
-        dv = (0.0, 1.0, 0.0, -z, 0.0, x)
-        dw = (0.0, 0.0, 1.0, y, -x, 0.0)
-        kk = 1.0 / np.sqrt(uw2)
-        for i in range(6):
-            g_a[i] = (u * dw[i] - w * du[i]) / uw2                                              # [RH 3.15], [RH 3.17]
-            g_b[i] = kk * ((1.0 - v * v / vt2) * dv[i] - (v / vt2) * (u * du[i] + w * dw[i]))   # [RH 3.16], [RH 3.18]
-        qs = qbar[k] * s_ft2
-        kc, kb = cbar_ft / (2.0 * vt), b_ft / (2.0 * vt)
-        ca, sa = np.cos(alpha[k]), np.sin(alpha[k])
-        # steady flow, [RH 3.8-3.13]
-        fx, fy, fz = -c[_CD] * qs, c[_CY] * qs, -c[_CL] * qs                                    # [RH 3.8]
-        mx, my, mz = b_ft * c[_CLROLL] * qs, cbar_ft * c[_CM] * qs, b_ft * c[_CN] * qs
-        fbx, fbz = ca * fx - sa * fz, sa * fx + ca * fz                                         # [RH 3.9-3.10]
-        mbx, mbz = ca * mx - sa * mz, sa * mx + ca * mz                                         # [RH 3.11]
-        force[k, 0], force[k, 1], force[k, 2] = fbx, fy, fbz
-        force[k, 3] = mbx + (y * fbz - z * fy)                                                  # [RH 3.12-3.13]
-        force[k, 4] = my + (z * fbx - x * fbz)
-        force[k, 5] = mbz + (x * fy - y * fbx)
-        # unsteady flow
-        # stability to body axes, [RH 3.19-3.20], [RH 3.24-3.25]
-        cx_a, cx_q = c[_CL_ADOT] * sa - c[_CD_ADOT] * ca, c[_CL_QDOT] * sa - c[_CD_QDOT] * ca
-        cz_a, cz_q = -c[_CL_ADOT] * ca - c[_CD_ADOT] * sa, -c[_CL_QDOT] * ca - c[_CD_QDOT] * sa
-        roll_b, yaw_b = c[_CLROLL_BDOT] * ca - c[_CN_BDOT] * sa, c[_CLROLL_BDOT] * sa + c[_CN_BDOT] * ca
-        roll_p, yaw_p = c[_CLROLL_PDOT] * ca - c[_CN_PDOT] * sa, c[_CLROLL_PDOT] * sa + c[_CN_PDOT] * ca
-        roll_r, yaw_r = c[_CLROLL_RDOT] * ca - c[_CN_RDOT] * sa, c[_CLROLL_RDOT] * sa + c[_CN_RDOT] * ca
-        for i in range(6):
-            j[0, i] = qs * kc * cx_a * g_a[i]                                                   # [RH 3.21]
-            j[1, i] = qs * kb * c[_CY_BDOT] * g_b[i]                                            # [RH 3.22]
-            j[2, i] = qs * kc * cz_a * g_a[i]                                                   # [RH 3.23]
-            j[3, i] = qs * b_ft * kb * roll_b * g_b[i]                                          # [RH 3.26]
-            j[4, i] = qs * cbar_ft * kc * c[_CM_ADOT] * g_a[i]                                  # [RH 3.27]
-            j[5, i] = qs * b_ft * kb * yaw_b * g_b[i]                                           # [RH 3.28]
-        j[0, 4] += qs * kc ** 2 * cx_q
-        j[1, 3] += qs * kb ** 2 * c[_CY_PDOT]
-        j[1, 5] += qs * kb ** 2 * c[_CY_RDOT]
-        j[2, 4] += qs * kc ** 2 * cz_q
-        j[3, 3] += qs * b_ft * kb ** 2 * roll_p
-        j[3, 5] += qs * b_ft * kb ** 2 * roll_r
-        j[4, 4] += qs * cbar_ft * kc ** 2 * c[_CM_QDOT]
-        j[5, 3] += qs * b_ft * kb ** 2 * yaw_p
-        j[5, 5] += qs * b_ft * kb ** 2 * yaw_r
-        # Transfer to the CG, [RH 3.29-3.30]: M_cg = M_arc + r_arc x F; [M]_A is minus the Jacobian.
-        for i in range(6):
-            fx, fy, fz = j[0, i], j[1, i], j[2, i]
-            out[k, 0, i], out[k, 1, i], out[k, 2, i] = -fx, -fy, -fz
-            out[k, 3, i] = -(j[3, i] + (y * fz - z * fy))
-            out[k, 4, i] = -(j[4, i] + (z * fx - x * fz))
-            out[k, 5, i] = -(j[5, i] + (x * fy - y * fx))
+        aero_forces_one(coef[k], vel_arc[k], vt_arc[k], alpha[k], qbar[k], r_arc[k], s_ft2, b_ft, cbar_ft, force[k],
+                        out[k])
 
 
 def _body_unsteady_coefficients(c: AeroCoefficients, alpha):
