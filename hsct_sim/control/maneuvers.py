@@ -83,6 +83,14 @@ class InputSchedule:
             u[idx] += m.value(t)
         return u
 
+    def over(self, times) -> np.ndarray:
+        """u at each of ``times`` (s): (len(times), n_inputs), the same values as calling it at each."""
+        u = np.tile(self.u0, (len(times), 1))
+        for m, idx in self.maneuvers:
+            values = np.array([m.value(t) for t in times])
+            u[:, idx] += values[:, None]
+        return u
+
 
 def parse_maneuvers(items, input_names, src: str) -> list:
     """Maneuvers from a file's ``maneuvers:`` list (scenario and controller files alike).

@@ -209,6 +209,23 @@ class TableExcursions:
                         self.first_t[i][d] = t_s
                     self.last_t[i][d] = t_s
 
+    def note_steps(self, kernel_data, slot_steps, t0_s: float, dt_s: float) -> None:
+        """Take the first and last step (``slot_steps`` (slots, 2), -1 for none) of a compiled run's lookups
+        outside a grid, per slot of ``kernel_data``, as :meth:`mark` would have noted them step by step."""
+        index = {id(s): i for i, s in enumerate(self.stacks)}
+        for stack, slot in kernel_data.stacks:
+            i = index.get(id(stack))
+            if i is None:
+                continue
+            for d in range(len(stack.axis_names)):
+                first, last = slot_steps[slot + d]
+                if first >= 0:
+                    if self.first_t[i][d] is None:
+                        self.first_t[i][d] = t0_s + first * dt_s
+                    self.last_t[i][d] = t0_s + last * dt_s
+                self._last[i][d] = stack.axis_out_counts[d]
+        self._total = _OUTSIDE_TOTAL[0]
+
     def report(self) -> list:
         """One dict per (table group, input) that went outside its grid since this object was made:
         tables, input, grid [lo, hi], seen [lowest, highest] outside, lookups, first and last step start time (s)."""

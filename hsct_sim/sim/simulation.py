@@ -112,14 +112,16 @@ def simulate(model: AircraftModel, x0, inputs, t_final_s: float, dt_s: float, me
     stepper = Stepper(model, method, dt_s, wind_ned_fps, turbulence)
     stepper.reset(x0)
     clamped_before = model.table_out_of_range_counts()
-    rec = ([], [], [], [], [])           # time, state, applied input, commanded input, outputs
+    rec = ([], [], [], [], [])           # blocks of: time, state, applied input, commanded input, outputs
     every = max(1, n_steps // 200)
     n = stepper.x.shape[0]
 
     def history(stopped=None):
         return _history(model, stepper, rec, clamped_before, stopped)
     try:
-        for k in range(n_steps + 1):
+        if feedback is None and stepper.compiled:
+            _compiled_steps(stepper, inputs, n_steps, record_every, progress, every, rec)
+        for k in range(stepper.k, n_steps + 1):
             t, x = stepper.t, stepper.x
             u_cmd = np.broadcast_to(np.asarray(inputs(t), dtype=float), (n, model.n_inputs))
             if feedback is not None:
@@ -128,7 +130,8 @@ def simulate(model: AircraftModel, x0, inputs, t_final_s: float, dt_s: float, me
             record = k % record_every == 0
             ev = stepper.evaluate(u, want_outputs=record)
             if record:
-                for lst, v in zip(rec, (t, x.copy(), u.copy(), u_cmd.copy(), ev.outputs)):
+                for lst, v in zip(rec, ([t], x[None].copy(), u[None].copy(), u_cmd[None].copy(),
+                                        {name: value[None] for name, value in ev.outputs.items()})):
                     lst.append(v)
             if k == n_steps:
                 break
@@ -157,9 +160,47 @@ class SimulationInterrupted(KeyboardInterrupt):
         self.partial = partial
 
 
+# Steps per compiled call when nothing else sets it: Ctrl-C is seen between calls.
+_MAX_CHUNK = 4000
+
+
+def _compiled_steps(stepper, inputs, n_steps, record_every, progress, every, rec) -> None:
+    """Take the run's steps in compiled calls (:meth:`Stepper.advance_many`) while they are plain steps.
+
+    Stops early, leaving the rest to the step-by-step loop, when a commanded input is clamped or not
+    finite (the Stepper notes and names those) or a step fails (the Stepper names why).
+    """
+    model, n = stepper.model, stepper.x.shape[0]
+    times = stepper.t0 + stepper.dt_s * np.arange(n_steps)
+    if hasattr(inputs, "over"):
+        u_cmd = inputs.over(times)
+    else:
+        u_cmd = np.array([np.asarray(inputs(t), dtype=float) for t in times]).reshape(n_steps, -1, model.n_inputs)
+    u_cmd = np.ascontiguousarray(np.broadcast_to(u_cmd.reshape(n_steps, -1, model.n_inputs),
+                                                 (n_steps, n, model.n_inputs)))
+    u = np.minimum(np.maximum(u_cmd, stepper.input_min), stepper.input_max)
+    if not (u == u_cmd).all():
+        return
+    chunk = min(every if progress is not None else n_steps, _MAX_CHUNK)
+    chunk = max(record_every, chunk - chunk % record_every)
+    k = 0
+    while k < n_steps:
+        m = min(chunk, n_steps - k)
+        done, rec_x, rec_out = stepper.advance_many(u[k:k + m], record_every)
+        recorded = np.arange(k, k + done, record_every)
+        for lst, v in zip(rec, (times[recorded], rec_x, u[recorded], u_cmd[recorded], model.output_dict(rec_out))):
+            lst.append(v)
+        k += done
+        if done < m:
+            return
+        if progress is not None:
+            progress(k - 1, n_steps)
+
+
 def _history(model, stepper, rec, clamped_before, stopped) -> TimeHistory:
     times, xs, us, cmds, outs = rec
-    outputs = {name: np.array([o[name] for o in outs]) for name in (outs[0] if outs else ())}
+    outputs = {name: np.concatenate([o[name] for o in outs]) for name in (outs[0] if outs else ())}
+    times, xs, us, cmds = ([np.concatenate(blocks)] if blocks else [] for blocks in (times, xs, us, cmds))
     clamped = {k: v - clamped_before.get(k, 0) for k, v in model.table_out_of_range_counts().items()}
     excursions = stepper.excursions.report()
     inputs_clamped = {name: {"first_t_s": a, "last_t_s": b, "most_commanded": float(w), "steps": n,
@@ -171,11 +212,11 @@ def _history(model, stepper, rec, clamped_before, stopped) -> TimeHistory:
              f"to {c['last_t_s']:.4g} s" for name, c in inputs_clamped.items()]
     notes += [f"table input {line}" for line in excursion_lines(excursions)]
     empty = np.zeros((0, 1, model.n_inputs))
-    return TimeHistory(np.array(times), np.array(xs) if xs else np.zeros((0, 1, model.n_states)),
-                       np.array(us) if us else empty, outputs, model.state_names,
+    return TimeHistory(times[0] if times else np.zeros(0), xs[0] if xs else np.zeros((0, 1, model.n_states)),
+                       us[0] if us else empty, outputs, model.state_names,
                        model.state_units, model.input_names,
                        {"dt_s": stepper.dt_s, "method": stepper.method,
                         "table_lookups_clamped": {k: v for k, v in clamped.items() if v},
                         "table_excursions": excursions, "inputs_clamped": inputs_clamped,
                         "warnings": notes, "stopped": stopped},
-                       tuple(model.input_units), np.array(cmds) if cmds else empty)
+                       tuple(model.input_units), cmds[0] if cmds else empty)

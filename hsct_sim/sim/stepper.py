@@ -20,7 +20,12 @@ from ..core import state as S
 from ..core.integrators import get_stepper
 from ..core.tables import TableExcursions
 from ..core.turbulence import DrydenTurbulence
+from ..core.kernel_data import KernelData
 from ..vehicle.model import AircraftModel
+from .fixed_step import method_code, run_steps
+
+# What the compiled loop takes for turbulence when there is none.
+_NO_TURBULENCE = (KernelData(), 0) + KernelData().finish()
 
 
 class SimulationError(RuntimeError):
@@ -155,6 +160,53 @@ class Stepper:
         self.x = x_new
         self.k += 1
         self._gust = None
+
+    @property
+    def compiled(self) -> bool:
+        """Whether :meth:`advance_many` can take this stepper's steps (fixed-step Euler or RK4)."""
+        return method_code(self.method) is not None
+
+    def advance_many(self, u_steps, record_every: int = 1):
+        """Take the steps of ``u_steps`` (steps, n, n_inputs; applied inputs, each held over its step) in one
+        compiled call (:func:`hsct_sim.sim.fixed_step.run_steps`), with this step rule.
+
+        Returns (steps taken, states (records, n, n_states), outputs (records, n, n_outputs)) with a record
+        at the start of every ``record_every``-th step.  Fewer steps than asked were taken if one would fail:
+        the state is then at that step's start, for :meth:`evaluate`/:meth:`advance` to name the failure.
+        """
+        model, n = self.model, self.x.shape[0]
+        kd, fdata, idata = model.kernel_data
+        u_steps = np.ascontiguousarray(u_steps, dtype=float)
+        m = u_steps.shape[0]
+        n_rec = -(-m // record_every)
+        rec_x, rec_out = np.empty((n_rec, n, model.n_states)), np.empty((n_rec, n, model.n_outputs))
+        counts, seen = kd.scratch(n)
+        slot_steps = np.full((max(kd.n_slots, 1), 2), -1, dtype=np.int64)
+        status = np.zeros(n, dtype=np.int64)
+        wind = np.zeros((n, 3))
+        if self.wind_ned_fps is not None:
+            wind[...] = self.wind_ned_fps
+        turb = self.turbulence
+        if turb is not None:
+            tkd, toffset, tf, ti = turb.kernel_data
+            z_u, s_lat = turb.state_arrays()
+            noise = turb.draw_noise(m)
+        else:
+            tkd, toffset, tf, ti = _NO_TURBULENCE
+            z_u, s_lat, noise = np.zeros(n), np.zeros((n, 2, 2)), np.zeros((1, 1, 3))
+        tcounts, tseen = tkd.scratch(n)
+        x = np.array(self.x, dtype=float)
+        done = run_steps(x, u_steps, wind, noise, z_u, s_lat, tf, ti, toffset, turb is not None, fdata, idata,
+                         method_code(self.method), self.dt_s, record_every, rec_x, rec_out, counts, seen, tcounts,
+                         tseen, slot_steps, status)
+        kd.absorb(counts, seen)
+        tkd.absorb(tcounts, tseen)
+        self.excursions.note_steps(kd, slot_steps, self.t, self.dt_s)
+        self.x = x
+        self.k += done
+        self._gust = None
+        n_rec = -(-done // record_every)
+        return done, rec_x[:n_rec], rec_out[:n_rec]
 
     def _check_finite(self, arr, kind):
         bad = ~np.isfinite(arr)

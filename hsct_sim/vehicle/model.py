@@ -116,6 +116,20 @@ class AircraftModel:
         self._kernel = K.pack_model(self)
 
     @property
+    def kernel_data(self) -> tuple:
+        """``(KernelData, fdata, idata)``: the model packed for the compiled kernels (built once)."""
+        return self._kernel
+
+    @property
+    def n_outputs(self) -> int:
+        """Columns of the compiled evaluation's output row (see :meth:`output_dict`)."""
+        return len(self._output_names)
+
+    def output_dict(self, out) -> dict:
+        """The named outputs of output rows ``out`` (..., n_outputs): {name: out[..., j]}."""
+        return {name: out[..., j] for j, name in self._output_columns}
+
+    @property
     def n_states(self) -> int:
         return len(self.state_names)
 
@@ -175,5 +189,4 @@ class AircraftModel:
         kd.absorb(counts, seen)
         if not want_outputs:
             return Evaluation(xdot, mass_matrix=m_total)
-        rows = np.ascontiguousarray(out.T)
-        return Evaluation(xdot, {name: rows[j] for j, name in self._output_columns}, m_total)
+        return Evaluation(xdot, self.output_dict(np.ascontiguousarray(out.T).T), m_total)
