@@ -31,36 +31,46 @@ or altitude changes the gust statistics immediately, without a transient of
 the state variance, and the filters can be started from their stationary
 distribution without knowing the first flight condition.
 
+Compiled.  One aircraft's step is the kernel :func:`dryden_step` (the
+filters' data packed by :meth:`DrydenTurbulence.pack`); :meth:`DrydenTurbulence.step`
+loops it over the aircraft, and a compiled integration loop calls it per step
+with noise drawn beforehand by :meth:`DrydenTurbulence.draw_noise`, so both
+give the same gusts from the same seed.
+
 Units: ft, ft/s, s, rad/s.  Gusts are returned in body axes [u_g, v_g, w_g]
 (the report's Wind and Turbulence subsystem, section 8.1).
 """
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import numpy as np
-import yaml
 
-from .config_io import config_dir
+from .compiled import kernel
+from .config_io import config_dir, load_yaml
+from .kernel_data import KernelData, stack_lookup
 from .tables import DataFileError, Table, TableStack
 
 _TABLE_NAMES = ("sigma_u_fps", "sigma_w_fps", "L_u_ft", "L_w_ft")
 
-_SQRT2 = np.sqrt(2.0)
+_SQRT2 = math.sqrt(2.0)
 # Output row of the scaled lateral-vertical states, eq. [RH 7.2] (derivation in
 # _zoh_lateral); its quadratic form with _LAT_COV is exactly 1.
-_LAT_OUT = np.array([np.sqrt(1.5), 0.5 * (1.0 - np.sqrt(3.0))])
+_LAT_OUT_1, _LAT_OUT_2 = math.sqrt(1.5), 0.5 * (1.0 - math.sqrt(3.0))
+_LAT_OUT = np.array([_LAT_OUT_1, _LAT_OUT_2])
 _LAT_COV = np.array([[1.0, 1.0 / _SQRT2], [1.0 / _SQRT2, 1.0]])
 _LAT_CHOL = np.linalg.cholesky(_LAT_COV)
+
+# Header of the packed filters in idata, from the offset pack() returns: the descriptors of the
+# (sigma_u_fps, sigma_w_fps) and (L_u_ft, L_w_ft) table stacks (two stacks: their altitude grids differ).
+DRYDEN_SIGMAS, DRYDEN_SCALES = range(2)
 
 
 def load_dryden_tables(path=None) -> dict[str, Table]:
     """The four Table 7.1 tables (sigma_u_fps, sigma_w_fps, L_u_ft, L_w_ft) from a data file."""
     path = Path(path) if path is not None else config_dir() / "turbulence" / "dryden_severe.yaml"
-    with open(path) as f:
-        data = yaml.safe_load(f)
-    if not isinstance(data, dict):
-        raise DataFileError(str(path), "<top level>", "must map table names to tables")
+    data = load_yaml(path)
     tables = {}
     for name in _TABLE_NAMES:
         if name not in data:
@@ -95,21 +105,22 @@ def dryden_psd(omega_rad_s, vt_fps, sigma, L, component):
     raise ValueError(f"component must be 'u', 'v' or 'w', got {component!r}")
 
 
+@kernel("float64(float64)")
 def _one_minus_exp_over_x(x):
     """(1 - e^-x) / x, equal to 1 at x = 0 (V = 0 freezes the filter)."""
-    safe = np.where(x > 0.0, x, 1.0)
-    return np.where(x > 0.0, -np.expm1(-safe) / safe, 1.0)
+    return -math.expm1(-x) / x if x > 0.0 else 1.0
 
 
+@kernel("float64(float64)")
 def _one_minus_exp_1px_over_x2(x):
     """(1 - e^-x (1 + x)) / x^2; the series avoids cancellation at small x."""
-    series = 0.5 - x / 3.0 + x**2 / 8.0 - x**3 / 30.0
-    safe = np.where(x > 1e-3, x, 1.0)
-    exact = (-np.expm1(-safe) - safe * np.exp(-safe)) / safe**2
-    return np.where(x > 1e-3, exact, series)
+    if x > 1e-3:
+        return (-math.expm1(-x) - x * math.exp(-x)) / (x * x)
+    return 0.5 - x / 3.0 + x * x / 8.0 - x**3.0 / 30.0
 
 
-def _zoh_longitudinal(x):
+@kernel("UniTuple(float64, 2)(float64)")
+def zoh_longitudinal(x):
     """ZOH step of eq. [RH 7.1] in the unit-variance state z = u_g / sigma_u.
 
     Continuous: z' = -a z + sqrt(2a) eta, with a = V/L and eta unit white
@@ -117,12 +128,11 @@ def _zoh_longitudinal(x):
     sqrt(pi/dt) sqrt(2 V sigma^2/(pi L)) = sigma sqrt(2a) / sqrt(dt).  Exact ZOH:
     z+ = phi z + gamma n, phi = e^-x, gamma = sqrt(2/x)(1 - e^-x), x = a dt.
     """
-    phi = np.exp(-x)
-    gamma = np.sqrt(2.0 * x) * _one_minus_exp_over_x(x)
-    return phi, gamma
+    return math.exp(-x), math.sqrt(2.0 * x) * _one_minus_exp_over_x(x)
 
 
-def _zoh_lateral(x):
+@kernel("UniTuple(float64, 4)(float64)")
+def zoh_lateral(x):
     """ZOH step of eq. [RH 7.2] in scaled states s with stationary covariance _LAT_COV.
 
     With x1 = eta/(s + a), x2 = eta/(s + a)^2, eq. [RH 7.2] is
@@ -137,10 +147,60 @@ def _zoh_lateral(x):
     Returns (phi, coupling, gamma1, gamma2): s1+ = phi s1 + gamma1 n,
     s2+ = phi (coupling s1 + s2) + gamma2 n.
     """
-    phi = np.exp(-x)
-    gamma1 = np.sqrt(2.0 * x) * _one_minus_exp_over_x(x)
+    gamma1 = math.sqrt(2.0 * x) * _one_minus_exp_over_x(x)
     gamma2 = 2.0 * x**1.5 * _one_minus_exp_1px_over_x2(x)
-    return phi, _SQRT2 * x, gamma1, gamma2
+    return math.exp(-x), _SQRT2 * x, gamma1, gamma2
+
+
+def _zoh_longitudinal(x):
+    """:func:`zoh_longitudinal` of a number or 0-d array (the kernels take floats only)."""
+    return zoh_longitudinal(float(x))
+
+
+def _zoh_lateral(x):
+    """:func:`zoh_lateral` of a number or 0-d array (the kernels take floats only)."""
+    return zoh_lateral(float(x))
+
+
+@kernel("void(float64[:], int64[:], int64, float64[:], float64[:, :], float64[:], float64, float64, float64, "
+        "float64[:], int64[:], float64[:, :])")
+def dryden_step(fdata, idata, o, z_u, s_lat, noise, dt_s, vt_fps, h_ft, gust, counts, seen):
+    """One aircraft's Dryden step of ``dt_s`` s at speed ``vt_fps`` and altitude ``h_ft`` (eqs. 7.1-7.2).
+
+    ``o`` is what :meth:`DrydenTurbulence.pack` returned.  Updates the filter
+    states in place: ``z_u`` (1,) the longitudinal state, ``s_lat`` (2, 2)
+    the lateral and vertical (component v/w, state s1/s2) ones, driven by
+    ``noise`` (3,) unit normals for u, v, w; writes ``gust`` (3,), ft/s, body
+    axes [u_g, v_g, w_g].  ``counts``/``seen``: the table-lookup excursion
+    scratch (see :func:`hsct_sim.core.kernel_data.stack_lookup`).  Arguments
+    are not checked here (:meth:`DrydenTurbulence.step` does).
+    """
+    sigmas = np.empty(2)
+    scales = np.empty(2)
+    stack_lookup(fdata, idata, idata[o + DRYDEN_SIGMAS], h_ft, 0.0, 0.0, sigmas, counts, seen)
+    stack_lookup(fdata, idata, idata[o + DRYDEN_SCALES], h_ft, 0.0, 0.0, scales, counts, seen)
+
+    phi, gamma = zoh_longitudinal(vt_fps * dt_s / scales[0])
+    z_u[0] = phi * z_u[0] + gamma * noise[0]
+
+    phi, coupling, gamma1, gamma2 = zoh_lateral(vt_fps * dt_s / scales[1])
+    for c in range(2):
+        s1, s2, n = s_lat[c, 0], s_lat[c, 1], noise[1 + c]
+        s_lat[c, 0] = phi * s1 + gamma1 * n
+        s_lat[c, 1] = phi * (coupling * s1 + s2) + gamma2 * n
+
+    gust[0] = sigmas[0] * z_u[0]
+    for c in range(2):
+        gust[1 + c] = sigmas[1] * (s_lat[c, 0] * _LAT_OUT_1 + s_lat[c, 1] * _LAT_OUT_2)
+
+
+@kernel("void(float64[:], int64[:], int64, float64[:], float64[:, :, :], float64[:, :], float64, float64[:], "
+        "float64[:], float64[:, :], int64[:, :], float64[:, :, :])")
+def _dryden_batch(fdata, idata, o, z_u, s_lat, noise, dt_s, vt_fps, h_ft, gusts, counts, seen):
+    """:func:`dryden_step` for each aircraft (row) of the arguments."""
+    for i in range(z_u.shape[0]):
+        dryden_step(fdata, idata, o, z_u[i:i + 1], s_lat[i], noise[i], dt_s, vt_fps[i], h_ft[i], gusts[i],
+                    counts[i], seen[i])
 
 
 class DrydenTurbulence:
@@ -161,17 +221,41 @@ class DrydenTurbulence:
         t = self.tables
         self._sigmas = TableStack([t["sigma_u_fps"], t["sigma_w_fps"]])
         self._scales = TableStack([t["L_u_ft"], t["L_w_ft"]])
+        self._kd = KernelData()
+        self._offset = self.pack(self._kd)
+        self._fdata, self._idata = self._kd.finish()
+        self._z_u = np.empty(self.n)
+        self._s_lat = np.empty((self.n, 2, 2))      # (aircraft, component v/w, state s1/s2)
         self.seed = seed
         self.reset(seed)
+
+    def pack(self, kd: KernelData) -> int:
+        """Store the filters' tables in ``kd``; return the offset :func:`dryden_step` takes (header DRYDEN_*)."""
+        header = kd.ints([0, 0])
+        kd.set_int(header + DRYDEN_SIGMAS, kd.table_stack(self._sigmas))
+        kd.set_int(header + DRYDEN_SCALES, kd.table_stack(self._scales))
+        return header
 
     def reset(self, seed=None):
         """Restart the noise and redraw stationary filter states; ``seed=None`` reuses the last seed."""
         if seed is not None:
             self.seed = seed
         self._rng = np.random.Generator(np.random.PCG64(self.seed))
-        self._z_u = self._rng.standard_normal(self.n)
-        # (aircraft, component v/w, state s1/s2)
-        self._s_lat = self._rng.standard_normal((self.n, 2, 2)) @ _LAT_CHOL.T
+        self._z_u[:] = self._rng.standard_normal(self.n)
+        self._s_lat[:] = self._rng.standard_normal((self.n, 2, 2)) @ _LAT_CHOL.T
+
+    def state_arrays(self) -> tuple[np.ndarray, np.ndarray]:
+        """The filter states :func:`dryden_step` updates in place: z_u (n,) and s_lat (n, 2, 2).
+
+        The same arrays for the object's life (``reset`` refills them), so a
+        compiled loop may step them and ``step`` carries on from where it left.
+        """
+        return self._z_u, self._s_lat
+
+    def draw_noise(self, n_steps: int) -> np.ndarray:
+        """The unit normals of the next ``n_steps`` steps, (n_steps, n, 3): the draws, in order, that as many
+        calls of :meth:`step` would make (the generator advances as far)."""
+        return self._rng.standard_normal((int(n_steps), self.n, 3))
 
     def parameters(self, h_ft):
         """(sigma_u_fps, sigma_w_fps, L_u_ft, L_w_ft) at geometric altitude ``h_ft`` (clamped to the table)."""
@@ -187,26 +271,16 @@ class DrydenTurbulence:
         dt = float(dt_s)
         if not (np.isfinite(dt) and dt > 0.0):
             raise ValueError(f"dt_s must be a positive finite time step, got {dt_s!r}")
-        v = np.broadcast_to(np.asarray(vt_fps, dtype=float), (self.n,))
-        h = np.broadcast_to(np.asarray(h_ft, dtype=float), (self.n,))
+        v = np.array(np.broadcast_to(np.asarray(vt_fps, dtype=float), (self.n,)))
+        h = np.array(np.broadcast_to(np.asarray(h_ft, dtype=float), (self.n,)))
         if not np.all(np.isfinite(v) & (v >= 0.0)):
             raise ValueError(f"vt_fps must be finite and >= 0, got {vt_fps!r}")
         if not np.all(np.isfinite(h)):
             raise ValueError(f"h_ft must be finite, got {h_ft!r}")
-        sigma_u, sigma_w, L_u, L_w = self.parameters(h)
         noise = self._rng.standard_normal((self.n, 3))
-
-        phi, gamma = _zoh_longitudinal(v * dt / L_u)
-        self._z_u = phi * self._z_u + gamma * noise[:, 0]
-
-        phi, coupling, gamma1, gamma2 = (q[:, None] for q in _zoh_lateral(v * dt / L_w))
-        s1, s2 = self._s_lat[:, :, 0], self._s_lat[:, :, 1]
-        n_vw = noise[:, 1:]
-        self._s_lat = np.stack(
-            [phi * s1 + gamma1 * n_vw, phi * (coupling * s1 + s2) + gamma2 * n_vw], axis=-1
-        )
-
         gusts = np.empty((self.n, 3))
-        gusts[:, 0] = sigma_u * self._z_u
-        gusts[:, 1:] = sigma_w[:, None] * (self._s_lat @ _LAT_OUT)
+        counts, seen = self._kd.scratch(self.n)
+        _dryden_batch(self._fdata, self._idata, self._offset, self._z_u, self._s_lat, noise, dt, v, h, gusts,
+                      counts, seen)
+        self._kd.absorb(counts, seen)
         return gusts
