@@ -5,8 +5,6 @@ Fixed-step methods run at any rate and step a whole batch of aircraft at once.
 """
 from __future__ import annotations
 
-from scipy.integrate import solve_ivp
-
 
 def euler_step(f, t, x, dt):
     """Forward Euler, as the report ran the check case at 40 Hz (section 8.4)."""
@@ -24,6 +22,8 @@ def rk4_step(f, t, x, dt):
 
 def adaptive_step(f, t, x, dt, rtol=1e-8, atol=1e-8, method="DOP853"):
     """Advance by dt with scipy's error-controlled solver (inputs held over the interval)."""
+    from scipy.integrate import solve_ivp      # here, not at the top: a fixed-step run starts without it (~0.2 s)
+
     shape = x.shape
     sol = solve_ivp(lambda tt, y: f(tt, y.reshape(shape)).ravel(), (t, t + dt), x.ravel(),
                     method=method, rtol=rtol, atol=atol)
