@@ -27,39 +27,51 @@ def inertial_mass_matrix(mass_slug, inertia_slugft2) -> np.ndarray:
     return m
 
 
-def generalized_accelerations(vel, rates, mass_slug, inertia_slugft2, f_applied, m_inertial, m_apparent,
-                              accel_correction, earth_rates_body=None):
-    """{V_dot} = [u_dot v_dot w_dot p_dot q_dot r_dot] from eq. [RH 2.29], and the total [M]; (n, 6), (n, 6, 6).
+@kernel("void(float64[:, :], float64[:], float64[:])")
+def solve6(a, b, out):
+    """``out`` = a^-1 b for a small dense system, by Gaussian elimination with partial pivoting (as LAPACK's gesv).
 
-    ([M]_I + [M]_A) {V_dot} = {F}_I + {F}_applied - [M]_A {correction}: the inertial
-    force [RH 2.14], [RH 2.26] is -[Omega][M]_I {V}; ``f_applied`` (n, 6) is every other
-    force and moment at the CG (gravity, aerodynamic, propulsive); the apparent mass
-    [M]_A acts on {V_dot} + ``accel_correction`` (the air-relative acceleration).
-    ``earth_rates_body`` adds the Earth rate to the translational rows as eq. [RH 2.3]
-    prints it; ``None`` for the inertial-velocity form (see
-    :class:`hsct_sim.vehicle.model.AircraftModel` for why that is the default).
-    One compiled kernel, over the aircraft.
+    ``a`` and ``b`` are overwritten.  An exactly singular matrix raises (the mass matrix of [RH 2.29] is
+    refused as singular); in-line, it costs a fraction of a LAPACK call for a 6 x 6.
     """
-    n = np.shape(vel)[0]
-
-    def batch(value, shape):
-        out = np.empty((n,) + shape)
-        out[...] = value
-        return out
-
-    earth = np.zeros((n, 3)) if earth_rates_body is None else batch(earth_rates_body, (3,))
-    vdot, m_total = np.empty((n, 6)), np.empty((n, 6, 6))
-    _accelerations_kernel(batch(vel, (3,)), batch(rates, (3,)), batch(mass_slug, ()), batch(inertia_slugft2, (3, 3)),
-                          batch(f_applied, (6,)),
-                          batch(m_inertial, (6, 6)), batch(m_apparent, (6, 6)), batch(accel_correction, (6,)), earth,
-                          vdot, m_total)
-    return vdot, m_total
+    n = b.size
+    for c in range(n):
+        pivot = c
+        for i in range(c + 1, n):
+            if abs(a[i, c]) > abs(a[pivot, c]):
+                pivot = i
+        if a[pivot, c] == 0.0:
+            raise ValueError("Singular matrix: the mass matrix of eq. [RH 2.29] cannot be solved")
+        if pivot != c:
+            for j in range(c, n):
+                a[c, j], a[pivot, j] = a[pivot, j], a[c, j]
+            b[c], b[pivot] = b[pivot], b[c]
+        inv = 1.0 / a[c, c]
+        for i in range(c + 1, n):
+            f = a[i, c] * inv
+            if f != 0.0:
+                for j in range(c + 1, n):
+                    a[i, j] -= f * a[c, j]
+                b[i] -= f * b[c]
+    for i in range(n - 1, -1, -1):
+        s = b[i]
+        for j in range(i + 1, n):
+            s -= a[i, j] * out[j]
+        out[i] = s / a[i, i]
 
 
 @kernel("void(float64[:], float64[:], float64, float64[:, :], float64[:], float64[:, :], float64[:, :], float64[:], "
         "float64[:], float64[:], float64[:, :])")
 def accelerations_one(vel, rates, m, inertia, f_applied, m_inertial, m_apparent, correction, earth, vdot, m_total):
-    """One aircraft of :func:`generalized_accelerations`: {V_dot} into ``vdot`` (6), [M] into ``m_total`` (6, 6)."""
+    """{V_dot} = [u_dot v_dot w_dot p_dot q_dot r_dot] of one aircraft from eq. [RH 2.29], and the total [M].
+
+    ([M]_I + [M]_A) {V_dot} = {F}_I + {F}_applied - [M]_A {correction}: the inertial
+    force [RH 2.14], [RH 2.26] is -[Omega][M]_I {V}; ``f_applied`` (6) is every other
+    force and moment at the CG (gravity, aerodynamic, propulsive); the apparent mass
+    [M]_A acts on {V_dot} + ``correction`` (the air-relative acceleration).
+    ``earth`` adds the Earth rate to the translational rows as eq. [RH 2.3] prints it
+    (zeros for the inertial-velocity form, see :mod:`hsct_sim.vehicle.model` for why that is the default).
+    """
     rhs = np.empty(6)
     a = np.empty((6, 6))
     u, v, w = vel[0], vel[1], vel[2]
@@ -81,30 +93,9 @@ def accelerations_one(vel, rates, m, inertia, f_applied, m_inertial, m_apparent,
             a[i, j] = m_inertial[i, j] + m_apparent[i, j]                       # [RH 2.28]
             m_total[i, j] = a[i, j]
     if np.all(np.isfinite(a)) and np.all(np.isfinite(rhs)):
-        vdot[:] = np.linalg.solve(a, rhs)                                        # [RH 2.29], LAPACK gesv
-    else:   # as numpy's solve does: a non-finite input gives non-finite accelerations, for the caller to see
+        solve6(a, rhs, vdot)                                                     # [RH 2.29]
+    else:   # a non-finite input gives non-finite accelerations, for the caller to see
         vdot[:] = np.nan
-
-
-@kernel("void(float64[:, :], float64[:, :], float64[:], float64[:, :, :], float64[:, :], float64[:, :, :], "
-        "float64[:, :, :], float64[:, :], float64[:, :], float64[:, :], float64[:, :, :])")
-def _accelerations_kernel(vel, rates, mass, inertia, f_applied, m_inertial, m_apparent, correction, earth, vdot,
-                          m_total):
-    for k in range(vel.shape[0]):
-        accelerations_one(vel[k], rates[k], mass[k], inertia[k], f_applied[k], m_inertial[k], m_apparent[k],
-                          correction[k], earth[k], vdot[k], m_total[k])
-
-
-def gravity_force_body(mass_slug, g_ned_fps2, phi, theta, t_bv_m) -> np.ndarray:
-    """Gravity in body axes (lbf): eq. [RH 2.5] for the down component of ``g_ned_fps2`` (..., 3).
-
-    The north component (the WGS-84 Earth's) enters through the first column
-    of [T_BV]; on the sphere it is zero and [RH 2.5] is evaluated exactly as printed.
-    """
-    w = mass_slug * g_ned_fps2[..., 2]
-    ct = np.cos(theta)
-    down = np.stack([-w * np.sin(theta), w * ct * np.sin(phi), w * ct * np.cos(phi)], axis=-1)
-    return down + (mass_slug * g_ned_fps2[..., 0])[..., None] * t_bv_m[..., :, 0]
 
 
 def position_rates(earth: Earth, v_ned, lat, h_ft):
@@ -139,27 +130,6 @@ def rates_relative_to_local(earth: Earth, t_bv_m, rates, lat, lon_dot, lat_dot) 
     wt = earth.omega_effective_rps + lon_dot
     local = np.stack([wt * np.cos(lat), -lat_dot, -wt * np.sin(lat)], axis=-1)
     return rates - np.einsum("...ij,...j->...i", t_bv_m, local)
-
-
-def euler_rates(rel_rates, phi, theta) -> np.ndarray:
-    """Euler angle rates from [P Q R] of [RH 2.35], eqs. [RH 2.34], [RH 2.36] (rad/s)."""
-    p_, q_, r_ = rel_rates[..., 0], rel_rates[..., 1], rel_rates[..., 2]
-    sf, cf = np.sin(phi), np.cos(phi)
-    ct = guarded_cos(theta)                                              # [RH 2.36]
-    st = np.sin(theta)
-    phi_dot = p_ + (q_ * sf * st + r_ * cf * st) / ct
-    theta_dot = q_ * cf - r_ * sf
-    psi_dot = (q_ * sf + r_ * cf) / ct
-    return np.stack([phi_dot, theta_dot, psi_dot], axis=-1)
-
-
-def flight_path_angles(v_ned, vec):
-    """Horizontal and vertical flight-path angles gamma_h, gamma_v, eqs. [RH 2.37-2.38] (rad).
-
-    ``vec`` is the Earth-relative east velocity V_Ec of [RH 2.32].
-    """
-    vn, vd = v_ned[..., 0], v_ned[..., 2]
-    return np.arctan2(vec, vn), np.arctan2(-vd, np.hypot(vec, vn))
 
 
 def ned_velocity(t_bv_m, vel) -> np.ndarray:

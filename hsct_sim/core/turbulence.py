@@ -244,6 +244,11 @@ class DrydenTurbulence:
         self._z_u[:] = self._rng.standard_normal(self.n)
         self._s_lat[:] = self._rng.standard_normal((self.n, 2, 2)) @ _LAT_CHOL.T
 
+    @property
+    def kernel_data(self) -> tuple:
+        """``(KernelData, offset, fdata, idata)``: the filters' tables packed for :func:`dryden_step`."""
+        return self._kd, self._offset, self._fdata, self._idata
+
     def state_arrays(self) -> tuple[np.ndarray, np.ndarray]:
         """The filter states :func:`dryden_step` updates in place: z_u (n,) and s_lat (n, 2, 2).
 

@@ -15,6 +15,8 @@ Table lookups outside their grids are counted per slot (see
 """
 from __future__ import annotations
 
+import types
+
 import numba
 import numpy as np
 
@@ -68,17 +70,13 @@ def advance_aircraft(x, u, wind, gust, fdata, idata, method, dt_s, want_outputs,
     return 0
 
 
-@kernel("int64(float64[:, :], float64[:, :, :], float64[:, :], float64[:, :, :], float64[:], "
-        "float64[:, :, :], float64[:], int64[:], int64, boolean, float64[:], int64[:], int64, float64, "
-        "int64, float64[:, :, :], float64[:, :, :], int64[:, :], float64[:, :, :], int64[:, :], "
-        "float64[:, :, :], int64[:, :], int64[:])", parallel=True)
-def run_steps(x, u_steps, wind, noise, z_u, s_lat, tf, ti, to, turbulent, fdata, idata, method, dt_s, record_every,
+def _run_steps(x, u_steps, wind, noise, z_u, s_lat, tf, ti, to, turbulent, fdata, idata, method, dt_s, record_every,
           rec_x, rec_out, counts, seen, tcounts, tseen, slot_steps, status):
     """Take the steps of ``u_steps`` (steps, n, n_inputs) from ``x`` (n, n_states, updated); return how many.
 
     ``rec_x``/``rec_out`` get the state and outputs at the start of every ``record_every``-th step;
     ``slot_steps`` (slots, 2) the first and last step a lookup went outside a grid (-1: none);
-    ``status`` the failing aircraft's status (see :func:`advance_aircraft`).  Aircraft run in parallel.
+    ``status`` the failing aircraft's status (see :func:`advance_aircraft`).
     """
     n, n_states = x.shape
     n_out = rec_out.shape[2]
@@ -121,3 +119,27 @@ def run_steps(x, u_steps, wind, noise, z_u, s_lat, tf, ti, to, turbulent, fdata,
                 before[s] = total
     return u_steps.shape[0]
 
+
+
+_SIGNATURE = ("int64(float64[:, :], float64[:, :, :], float64[:, :], float64[:, :, :], float64[:], float64[:, :, :], "
+              "float64[:], int64[:], int64, boolean, float64[:], int64[:], int64, float64, int64, float64[:, :, :], "
+              "float64[:, :, :], int64[:, :], float64[:, :, :], int64[:, :], float64[:, :, :], int64[:, :], int64[:])")
+
+
+def _named(fn, name: str):
+    """``fn`` under another name: numba caches a kernel by its name, so the two builds below need two."""
+    copy = types.FunctionType(fn.__code__, fn.__globals__, name, fn.__defaults__, fn.__closure__)
+    copy.__qualname__, copy.__doc__ = name, fn.__doc__
+    return copy
+
+
+#: The loop on one thread, and with the aircraft of each step spread over the cores; a batch needs enough
+#: aircraft to pay for starting the threads at every step (see :data:`PARALLEL_FROM`).
+run_steps_serial = kernel(_SIGNATURE)(_named(_run_steps, "run_steps_serial"))
+run_steps_parallel = kernel(_SIGNATURE, parallel=True)(_named(_run_steps, "run_steps_parallel"))
+PARALLEL_FROM = 64
+
+
+def run_steps(x, *args):
+    """:func:`_run_steps` (its arguments), in parallel over aircraft for batches of :data:`PARALLEL_FROM` or more."""
+    return (run_steps_parallel if x.shape[0] >= PARALLEL_FROM else run_steps_serial)(x, *args)

@@ -44,7 +44,7 @@ from . import model_kernel as K
 from .mass import MassModel, MassProperties
 from .vehicle import Vehicle
 
-# From this many aircraft a batch is evaluated on all cores (measured: below it the threads cost more).
+# From this many aircraft a batch is evaluated on all cores (below it starting the threads costs more).
 _PARALLEL_FROM = 64
 
 
