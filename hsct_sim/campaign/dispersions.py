@@ -18,12 +18,10 @@ import dataclasses
 import numpy as np
 
 from ..core import state as S
-from ..core.accelerometers import sensor_offsets_ft
-from ..core.rigid_body import inertial_mass_matrix
 from ..core.tables import DataFileError
 from ..core.turbulence import DrydenTurbulence
 from ..sim.scenario import Scenario
-from ..vehicle.mass import MassProperties, MassState, mass_properties
+from ..vehicle.mass import MassProperties, mass_properties
 from ..vehicle.model import AircraftModel
 from .spec import AERO_COEFFICIENTS, CampaignSpec
 
@@ -94,83 +92,37 @@ def _run_mass(scenario: Scenario, d: dict) -> MassProperties:
                                izz_slugft2=mp.izz_slugft2 * k, ixz_slugft2=mp.ixz_slugft2 * k)
 
 
-class BatchMass:
-    """Constant mass properties with a leading run axis, in the place of the model's mass model.
-
-    :class:`hsct_sim.vehicle.mass.MassModel` takes one set of properties per model; a batch of
-    runs with their own weights, CGs and inertias needs one per aircraft (eq. [RH 2.13] row by row).
-    """
-
-    variable = False
-    initial_propellant_slug = 0.0
-
-    def __init__(self, props: list):
-        get = lambda k: np.array([getattr(p, k) for p in props], dtype=float)   # noqa: E731
-        inertia = np.stack([p.inertia_slugft2 for p in props])
-        mass = get("mass_slug")
-        self.state = MassState(get("weight_lbf"), mass, inertia,
-                               np.stack([p.cg_bs_bl_wl_in for p in props]), get("r_arc_ft"), get("xcg_pmac"),
-                               inertial_mass_matrix(mass, inertia))
-
-    def at(self, propellant_slug) -> MassState:
-        if np.shape(propellant_slug)[0] != len(self.state.mass_slug):
-            raise ValueError(f"a batch of {len(self.state.mass_slug)} runs evaluated with "
-                             f"{np.shape(propellant_slug)[0]} aircraft")
-        return self.state
-
-
-def _with_batch_mass(model: AircraftModel, props: list) -> AircraftModel:
-    """The model with one set of mass properties per aircraft (and its sensors' offsets from each CG)."""
-    model.mass_model = BatchMass(props)
-    model.sensor_offsets_ft = sensor_offsets_ft(model.sensors_bs_bl_wl_in, model.mass_model.state.cg_bs_bl_wl_in)
-    return model
-
-
-class ScaledAero:
-    """An aerodynamic model whose total steady coefficients are multiplied per aircraft (n, 6)."""
-
-    def __init__(self, base, multipliers):
-        self.base, self.multipliers = base, np.asarray(multipliers, dtype=float)
-
-    def coefficients(self, inp, rigid):
-        c = self.base.coefficients(inp, rigid)
-        return dataclasses.replace(c, **{k: getattr(c, k) * self.multipliers[:, i]
-                                         for i, k in enumerate(AERO_COEFFICIENTS)})
-
-    def out_of_range_counts(self) -> dict:
-        return self.base.out_of_range_counts() if hasattr(self.base, "out_of_range_counts") else {}
-
-
-class ScaledEngines:
-    """Engines whose thrust is multiplied per aircraft (n,); everything else is the base engines'."""
-
-    def __init__(self, base, scale):
-        self.base, self.scale = base, np.asarray(scale, dtype=float)
-
-    def thrust_lbf(self, states, h_ft, mach, tlimit=True):
-        return self.base.thrust_lbf(states, h_ft, mach, tlimit) * self.scale[:, None]
-
-    def __getattr__(self, name):
-        if name == "base":                 # not set yet (copying): no recursion
-            raise AttributeError(name)
-        return getattr(self.base, name)
-
-
 class BatchTurbulence:
-    """One Dryden source per run (its own seed, so the split into batches changes nothing), sigma scaled."""
+    """One Dryden source per run (its own seed, so the split into batches changes nothing), sigma scaled.
+
+    The sources' filter states are rows of one pair of arrays, so the compiled loop
+    (:meth:`hsct_sim.sim.stepper.Stepper.advance_many`) steps them all as it steps a
+    :class:`~hsct_sim.core.turbulence.DrydenTurbulence` of n aircraft.
+    """
 
     def __init__(self, seeds, severities):
         prototype = DrydenTurbulence()            # read table 7.1 once, not once per run
+        n = len(seeds)
+        self._z_u, self._s_lat = np.empty(n), np.empty((n, 2, 2))
         self.sources = []
-        for s in seeds:
+        for i, s in enumerate(seeds):
             source = copy.deepcopy(prototype)
+            source.use_state_arrays(self._z_u[i:i + 1], self._s_lat[i:i + 1])
             source.reset(int(s))
             self.sources.append(source)
-        self.severities = np.asarray(severities, dtype=float)
+        self.gust_scale = np.asarray(severities, dtype=float)
+        self.kernel_data = prototype.kernel_data
+
+    def state_arrays(self) -> tuple:
+        return self._z_u, self._s_lat
+
+    def draw_noise(self, n_steps: int) -> np.ndarray:
+        """Each run's next ``n_steps`` draws, from its own source: (n_steps, n, 3)."""
+        return np.concatenate([src.draw_noise(n_steps) for src in self.sources], axis=1)
 
     def step(self, dt_s, vt_fps, h_ft):
         gusts = np.concatenate([src.step(dt_s, v, h) for src, v, h in zip(self.sources, vt_fps, h_ft)])
-        return gusts * self.severities[:, None]
+        return gusts * self.gust_scale[:, None]
 
 
 @dataclasses.dataclass
@@ -189,13 +141,6 @@ def build_batch(spec: CampaignSpec, scenario: Scenario, indices) -> Batch:
     n = len(draws)
     base = scenario.model
     vehicle = scenario.vehicle
-    aero = vehicle.aero
-    if any(k.startswith("aero_") for k in spec.dispersions):
-        aero = ScaledAero(aero, [[d.get(f"aero_{c}_scale", 1.0) for c in AERO_COEFFICIENTS] for d in draws])
-    engines = vehicle.engines
-    if "thrust_scale" in spec.dispersions and engines is not None:
-        engines = ScaledEngines(engines, [d["thrust_scale"] for d in draws])
-    vehicle = dataclasses.replace(vehicle, aero=aero, engines=engines)
     mass_dispersed = any(k in spec.dispersions for k in ("weight_lbf", "xcg_pmac", "inertia_scale"))
     sensors = np.asarray(base.sensors_bs_bl_wl_in, dtype=float).reshape(-1, 3)
     names = scenario.sensor_names
@@ -207,8 +152,7 @@ def build_batch(spec: CampaignSpec, scenario: Scenario, indices) -> Batch:
                 s[k, j] += d.get(f"sensor_{name}_d{axis}", 0.0)
         per_run.append(s)
     model = AircraftModel(vehicle, base.mass, base.earth, base.options, np.concatenate(per_run) if len(sensors) else ())
-    if mass_dispersed:
-        model = _with_batch_mass(model, [_run_mass(scenario, d) for d in draws])
+    _disperse(model, spec, scenario, draws, mass_dispersed)
     x0 = np.repeat(np.atleast_2d(scenario.x0), n, axis=0)
     for key, (col, scale) in _STATE_OF_OFFSET.items():
         if key in spec.dispersions:
@@ -223,6 +167,18 @@ def build_batch(spec: CampaignSpec, scenario: Scenario, indices) -> Batch:
 def run_model(spec: CampaignSpec, scenario: Scenario, index: int) -> AircraftModel:
     """Run ``index``'s model as one aircraft with its own mass properties (what its logs describe)."""
     one = build_batch(spec, scenario, [index]).model
+    d = draw(spec, index)
     mass_dispersed = any(k in spec.dispersions for k in ("weight_lbf", "xcg_pmac", "inertia_scale"))
-    mass = _run_mass(scenario, draw(spec, index)) if mass_dispersed else scenario.model.mass
-    return AircraftModel(one.vehicle, mass, one.earth, one.options, one.sensors_bs_bl_wl_in)
+    mass = _run_mass(scenario, d) if mass_dispersed else scenario.model.mass
+    model = AircraftModel(one.vehicle, mass, one.earth, one.options, one.sensors_bs_bl_wl_in)
+    _disperse(model, spec, scenario, [d], False)
+    return model
+
+
+def _disperse(model: AircraftModel, spec: CampaignSpec, scenario: Scenario, draws, with_mass: bool) -> None:
+    """The runs' own mass properties (``with_mass``), aerodynamic and thrust multipliers, on ``model``'s rows."""
+    aero = [[d.get(f"aero_{c}_scale", 1.0) for c in AERO_COEFFICIENTS] for d in draws]
+    model.disperse(mass=[_run_mass(scenario, d) for d in draws] if with_mass else None,
+                   aero_multipliers=aero if any(k.startswith("aero_") for k in spec.dispersions) else None,
+                   thrust_scale=[d["thrust_scale"] for d in draws]
+                   if "thrust_scale" in spec.dispersions and model.engines is not None else None)

@@ -14,7 +14,6 @@ from pathlib import Path
 
 import numba
 
-
 _KERNEL_LAYERS = ("core", "vehicle", "sim")
 
 

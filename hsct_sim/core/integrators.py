@@ -22,7 +22,7 @@ def rk4_step(f, t, x, dt):
 
 def adaptive_step(f, t, x, dt, rtol=1e-8, atol=1e-8, method="DOP853"):
     """Advance by dt with scipy's error-controlled solver (inputs held over the interval)."""
-    from scipy.integrate import solve_ivp      # here, not at the top: a fixed-step run starts without it (~0.2 s)
+    from scipy.integrate import solve_ivp  # here, not at the top: a fixed-step run starts without it (~0.2 s)
 
     shape = x.shape
     sol = solve_ivp(lambda tt, y: f(tt, y.reshape(shape)).ravel(), (t, t + dt), x.ravel(),

@@ -257,6 +257,13 @@ class DrydenTurbulence:
         """
         return self._z_u, self._s_lat
 
+    def use_state_arrays(self, z_u, s_lat) -> None:
+        """Keep the filter states in the caller's arrays (n,) and (n, 2, 2) from now on (rows of a batch's)."""
+        if np.shape(z_u) != (self.n,) or np.shape(s_lat) != (self.n, 2, 2):
+            raise ValueError(f"filter state arrays must be ({self.n},) and ({self.n}, 2, 2)")
+        z_u[:], s_lat[:] = self._z_u, self._s_lat
+        self._z_u, self._s_lat = z_u, s_lat
+
     def draw_noise(self, n_steps: int) -> np.ndarray:
         """The unit normals of the next ``n_steps`` steps, (n_steps, n, 3): the draws, in order, that as many
         calls of :meth:`step` would make (the generator advances as far)."""

@@ -34,16 +34,17 @@ def method_code(name: str) -> int | None:
     return _METHODS.get(name)
 
 
-@kernel("int64(float64[:], float64[:], float64[:], float64[:], float64[:], int64[:], int64, float64, boolean, "
-        "float64[:], float64[:], float64[:, :], int64[:], float64[:, :])")
-def advance_aircraft(x, u, wind, gust, fdata, idata, method, dt_s, want_outputs, x_new, out, m_total, counts, seen):
+@kernel("int64(float64[:], float64[:], float64[:], float64[:], float64[:], int64[:], float64[:], int64, float64, "
+        "boolean, float64[:], float64[:], float64[:, :], int64[:], float64[:, :])")
+def advance_aircraft(x, u, wind, gust, fdata, idata, dispersion, method, dt_s, want_outputs, x_new, out, m_total,
+                     counts, seen):
     """One step of one aircraft from ``x`` into ``x_new``; outputs at the step's start into ``out``.
 
     Returns the model's status (non-zero: the state was refused), or -1 if the new state is not finite.
     """
     n = x.size
     k1 = np.empty(n)
-    status = evaluate_aircraft(x, u, wind, gust, fdata, idata, want_outputs, k1, out, m_total, counts, seen)
+    status = evaluate_aircraft(x, u, wind, gust, fdata, idata, dispersion, want_outputs, k1, out, m_total, counts, seen)
     if status != 0:
         return status
     if method == EULER:
@@ -53,13 +54,13 @@ def advance_aircraft(x, u, wind, gust, fdata, idata, method, dt_s, want_outputs,
         k2, k3, k4, xs = np.empty(n), np.empty(n), np.empty(n), np.empty(n)
         for i in range(n):
             xs[i] = x[i] + 0.5 * dt_s * k1[i]
-        status = evaluate_aircraft(xs, u, wind, gust, fdata, idata, False, k2, out, m_total, counts, seen)
+        status = evaluate_aircraft(xs, u, wind, gust, fdata, idata, dispersion, False, k2, out, m_total, counts, seen)
         for i in range(n):
             xs[i] = x[i] + 0.5 * dt_s * k2[i]
-        status |= evaluate_aircraft(xs, u, wind, gust, fdata, idata, False, k3, out, m_total, counts, seen)
+        status |= evaluate_aircraft(xs, u, wind, gust, fdata, idata, dispersion, False, k3, out, m_total, counts, seen)
         for i in range(n):
             xs[i] = x[i] + dt_s * k3[i]
-        status |= evaluate_aircraft(xs, u, wind, gust, fdata, idata, False, k4, out, m_total, counts, seen)
+        status |= evaluate_aircraft(xs, u, wind, gust, fdata, idata, dispersion, False, k4, out, m_total, counts, seen)
         if status != 0:
             return -1
         for i in range(n):
@@ -70,8 +71,8 @@ def advance_aircraft(x, u, wind, gust, fdata, idata, method, dt_s, want_outputs,
     return 0
 
 
-def _run_steps(x, u_steps, wind, noise, z_u, s_lat, tf, ti, to, turbulent, fdata, idata, method, dt_s, record_every,
-          rec_x, rec_out, counts, seen, tcounts, tseen, slot_steps, status):
+def _run_steps(x, u_steps, wind, noise, z_u, s_lat, gust_scale, tf, ti, to, turbulent, fdata, idata, dispersion, method,
+               dt_s, record_every, rec_x, rec_out, counts, seen, tcounts, tseen, slot_steps, status):
     """Take the steps of ``u_steps`` (steps, n, n_inputs) from ``x`` (n, n_states, updated); return how many.
 
     ``rec_x``/``rec_out`` get the state and outputs at the start of every ``record_every``-th step;
@@ -93,8 +94,11 @@ def _run_steps(x, u_steps, wind, noise, z_u, s_lat, tf, ti, to, turbulent, fdata
                 vt = np.sqrt(x[a, S.U] ** 2 + x[a, S.V] ** 2 + x[a, S.W] ** 2)
                 dryden_step(tf, ti, to, z_u[a:a + 1], s_lat[a], noise[k, a], dt_s, vt, x[a, S.H], gust[a],
                             tcounts[a], tseen[a])
-            status[a] = advance_aircraft(x[a], u_steps[k, a], wind[a], gust[a], fdata, idata, method, dt_s, record,
-                                         x_new[a], out[a], m_total[a], counts[a], seen[a])
+                for i in range(3):
+                    gust[a, i] *= gust_scale[a]
+            status[a] = advance_aircraft(x[a], u_steps[k, a], wind[a], gust[a], fdata, idata,
+                                         dispersion[a % dispersion.shape[0]], method, dt_s, record, x_new[a], out[a],
+                                         m_total[a], counts[a], seen[a])
         for a in range(n):
             if status[a] != 0:
                 return k
@@ -122,7 +126,8 @@ def _run_steps(x, u_steps, wind, noise, z_u, s_lat, tf, ti, to, turbulent, fdata
 
 
 _SIGNATURE = ("int64(float64[:, :], float64[:, :, :], float64[:, :], float64[:, :, :], float64[:], float64[:, :, :], "
-              "float64[:], int64[:], int64, boolean, float64[:], int64[:], int64, float64, int64, float64[:, :, :], "
+              "float64[:], float64[:], int64[:], int64, boolean, float64[:], int64[:], float64[:, :], int64, float64, "
+              "int64, float64[:, :, :], "
               "float64[:, :, :], int64[:, :], float64[:, :, :], int64[:, :], float64[:, :, :], int64[:, :], int64[:])")
 
 

@@ -18,9 +18,9 @@ import numpy as np
 
 from ..core import state as S
 from ..core.integrators import get_stepper
+from ..core.kernel_data import KernelData
 from ..core.tables import TableExcursions
 from ..core.turbulence import DrydenTurbulence
-from ..core.kernel_data import KernelData
 from ..vehicle.model import AircraftModel
 from .fixed_step import method_code, run_steps
 
@@ -191,14 +191,15 @@ class Stepper:
             tkd, toffset, tf, ti = turb.kernel_data
             z_u, s_lat = turb.state_arrays()
             noise = turb.draw_noise(m)
+            scale = np.ones(n) if getattr(turb, "gust_scale", None) is None else turb.gust_scale
         else:
             tkd, toffset, tf, ti = _NO_TURBULENCE
-            z_u, s_lat, noise = np.zeros(n), np.zeros((n, 2, 2)), np.zeros((1, 1, 3))
+            z_u, s_lat, noise, scale = np.zeros(n), np.zeros((n, 2, 2)), np.zeros((1, 1, 3)), np.ones(n)
         tcounts, tseen = tkd.scratch(n)
         x = np.array(self.x, dtype=float)
-        done = run_steps(x, u_steps, wind, noise, z_u, s_lat, tf, ti, toffset, turb is not None, fdata, idata,
-                         method_code(self.method), self.dt_s, record_every, rec_x, rec_out, counts, seen, tcounts,
-                         tseen, slot_steps, status)
+        done = run_steps(x, u_steps, wind, noise, z_u, s_lat, scale, tf, ti, toffset, turb is not None, fdata, idata,
+                         model.dispersion, method_code(self.method), self.dt_s, record_every, rec_x, rec_out, counts,
+                         seen, tcounts, tseen, slot_steps, status)
         kd.absorb(counts, seen)
         tkd.absorb(tcounts, tseen)
         self.excursions.note_steps(kd, slot_steps, self.t, self.dt_s)

@@ -18,9 +18,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..core.compiled import kernel
-from ..core.kernel_data import KernelData
-
 from ..core.config_io import InputWarning, check_keys, has_number, number, require, require_mapping
+from ..core.kernel_data import KernelData
 from ..core.rigid_body import inertial_mass_matrix
 from ..core.tables import DataFileError
 
@@ -269,9 +268,7 @@ class MassModel:
 
     def pack(self, kd: KernelData) -> int:
         """Write the mass model into ``kd`` for :func:`mass_at`; returns the offset of its header (``_MH_*``)."""
-        ini = self.initial
-        constant = [ini.weight_lbf, ini.mass_slug, *self._inertia.reshape(-1), *self._cg, *self._r_arc, ini.xcg_pmac]
-        header = kd.ints([int(self.variable), kd.floats(constant), 0, 0])
+        header = kd.ints([int(self.variable), kd.floats(mass_row(self.initial)), 0, 0])
         if self.variable:
             ordered = sorted((s for s in self._sets.values() if s.weight_interpolation), key=lambda s: s.weight_lbf)
             g = self._geometry
@@ -283,21 +280,19 @@ class MassModel:
         return header
 
     def at(self, propellant_slug) -> MassState:
-        """Mass properties with ``propellant_slug`` (n,) on board (ignored for a constant-mass vehicle)."""
-        propellant_slug = np.asarray(propellant_slug, dtype=float)
-        ini = self.initial
-        if not self.variable:
-            # Unbatched vectors and tensor broadcast where used: a constant mass costs nothing per aircraft.
-            n = propellant_slug.shape
-            return MassState(np.full(n, ini.weight_lbf), np.full(n, ini.mass_slug), self._inertia,
-                             self._cg, self._r_arc, np.full(n, ini.xcg_pmac), self._inertial_matrix)
-        mass = self.dry_mass_slug + np.maximum(propellant_slug, 0.0)
-        weight = mass * self._g0
-        p = {k: v + self._offsets[k] for k, v in _interpolated(self._sets, weight).items()}
-        xcg_bs, r_arc = _cg_station_and_arc(self._geometry, p["xcg_pmac"], p["ycg_bl_in"], p["zcg_wl_in"])
-        inertia = _inertia_tensor(p["ixx_slugft2"], p["iyy_slugft2"], p["izz_slugft2"], p["ixz_slugft2"])
-        return MassState(weight, mass, inertia, np.stack([xcg_bs, p["ycg_bl_in"], p["zcg_wl_in"]], axis=-1), r_arc,
-                         p["xcg_pmac"], inertial_mass_matrix(mass, inertia))
+        """Mass properties with ``propellant_slug`` (n,) on board (ignored for a constant-mass vehicle), through
+        :func:`mass_at`."""
+        if getattr(self, "_packed", None) is None:
+            kd = KernelData()
+            self._packed = (self.pack(kd),) + kd.finish()
+        offset, fdata, idata = self._packed
+        propellant = np.array(propellant_slug, dtype=float).reshape(-1)
+        out = np.empty((propellant.size, MS_SIZE))
+        _mass_batch(fdata, idata, offset, propellant, out)
+        inertia = out[:, MS_INERTIA:MS_INERTIA + 9].reshape(-1, 3, 3)
+        return MassState(out[:, MS_WEIGHT], out[:, MS_MASS], inertia, out[:, MS_CG:MS_CG + 3],
+                         out[:, MS_R_ARC:MS_R_ARC + 3], out[:, MS_XCG_PMAC],
+                         inertial_mass_matrix(out[:, MS_MASS], inertia))
 
 
 # Header of a packed MassModel in idata: variable flag, offset of the constant properties (MS_* order), number of
@@ -308,6 +303,12 @@ _MH_VARIABLE, _MH_CONSTANT, _MH_SETS, _MH_VARIABLE_FLOATS = range(4)
 # mass_at's output: weight (lbf), mass (slug), inertia tensor (9, row-major, slug-ft^2), CG (bs, bl, wl in),
 # CG-to-ARC vector (ft, body axes), CG (%MAC).
 MS_WEIGHT, MS_MASS, MS_INERTIA, MS_CG, MS_R_ARC, MS_XCG_PMAC, MS_SIZE = 0, 1, 2, 11, 14, 17, 18
+
+
+def mass_row(mp: MassProperties) -> list:
+    """Constant mass properties in the order of :func:`mass_at`'s output (``MS_*``)."""
+    return [mp.weight_lbf, mp.mass_slug, *np.asarray(mp.inertia_slugft2).reshape(-1), *mp.cg_bs_bl_wl_in,
+            *mp.r_arc_ft, mp.xcg_pmac]
 
 
 @kernel("void(float64[:], int64[:], int64, float64, float64[:])")
@@ -354,3 +355,9 @@ def mass_at(fdata, idata, o, propellant_slug, out):
     out[MS_R_ARC + 1] = (arc_bl - ycg) / 12.0
     out[MS_R_ARC + 2] = -(arc_wl - zcg) / 12.0                   # ARC above the CG is -z
     out[MS_XCG_PMAC] = xcg_pmac
+
+
+@kernel("void(float64[:], int64[:], int64, float64[:], float64[:, :])")
+def _mass_batch(fdata, idata, o, propellant_slug, out):
+    for k in range(propellant_slug.size):
+        mass_at(fdata, idata, o, propellant_slug[k], out[k])

@@ -41,7 +41,7 @@ from ..core.accelerometers import sensor_offsets_ft
 from ..core.atmosphere import check_altitude
 from ..core.earth import Earth
 from . import model_kernel as K
-from .mass import MassModel, MassProperties
+from .mass import MS_SIZE, MassModel, MassProperties, mass_row
 from .vehicle import Vehicle
 
 # From this many aircraft a batch is evaluated on all cores (below it starting the threads costs more).
@@ -114,11 +114,37 @@ class AircraftModel:
         self._output_columns = [(j, name) for j, name in enumerate(self._output_names)
                                 if self.earth.curved or not name.startswith("ecef_")]
         self._kernel = K.pack_model(self)
+        self.dispersion = np.zeros((1, K.D_SIZE))
 
     @property
     def kernel_data(self) -> tuple:
         """``(KernelData, fdata, idata)``: the model packed for the compiled kernels (built once)."""
         return self._kernel
+
+    def disperse(self, mass=None, aero_multipliers=None, thrust_scale=None) -> None:
+        """Give each aircraft of a batch its own variations (Monte Carlo runs); evaluations then take that many.
+
+        ``mass``: one :class:`~hsct_sim.vehicle.mass.MassProperties` per aircraft, constant (replacing the
+        mass model); ``aero_multipliers`` (n, 6): factors on the steady CD CY CL Cl Cm Cn; ``thrust_scale``
+        (n,): a factor on every engine's thrust.  The sensors' offsets follow each aircraft's CG.
+        """
+        given = [v for v in (mass, aero_multipliers, thrust_scale) if v is not None]
+        n = len(given[0]) if given else 1
+        rows, flags = np.zeros((n, K.D_SIZE)), 0
+        if mass is not None:
+            flags |= K.DISPERSED_MASS
+            for i, mp in enumerate(mass):
+                rows[i, K.D_MASS:K.D_MASS + MS_SIZE] = mass_row(mp)
+        if aero_multipliers is not None:
+            flags |= K.DISPERSED_AERO
+            rows[:, K.D_AERO:K.D_AERO + 6] = np.asarray(aero_multipliers, dtype=float).reshape(n, 6)
+        if thrust_scale is not None:
+            flags |= K.DISPERSED_THRUST
+            rows[:, K.D_THRUST] = np.asarray(thrust_scale, dtype=float).reshape(n)
+        if any(len(v) != n for v in given):
+            raise ValueError("every dispersion needs one entry per aircraft")
+        self.dispersion = rows
+        self._kernel[2][K.MH_DISPERSED] = flags
 
     @property
     def n_outputs(self) -> int:
@@ -177,13 +203,15 @@ class AircraftModel:
         u = np.atleast_2d(np.asarray(u, dtype=float))
         n = x.shape[0]
         x = _rows(x, n, x.shape[1])
+        if self.dispersion.shape[0] not in (1, n):
+            raise ValueError(f"a batch of {self.dispersion.shape[0]} dispersed aircraft evaluated with {n} aircraft")
         u, wind, gust = _rows(u, n, u.shape[1]), _rows(wind_ned_fps, n, 3), _rows(gust_body_fps, n, 3)
         kd, fdata, idata = self._kernel
         xdot, out = np.empty((n, self.n_states)), np.empty((n, len(self._output_names)))
         m_total, status = np.empty((n, 6, 6)), np.empty(n, dtype=np.int64)
         counts, seen = kd.scratch(n)
         run = K.evaluate_batch if n >= _PARALLEL_FROM else K.evaluate_serial
-        run(x, u, wind, gust, fdata, idata, want_outputs, xdot, out, m_total, counts, seen, status)
+        run(x, u, wind, gust, fdata, idata, self.dispersion, want_outputs, xdot, out, m_total, counts, seen, status)
         if status.any():
             check_altitude(x[status != 0, S.H])
         kd.absorb(counts, seen)

@@ -38,7 +38,13 @@ EARTH_ROUND, EARTH_FLAT, EARTH_WGS84 = range(3)
 # The model header in idata, from offset 0.
 (MH_EARTH, MH_MASS, MH_AERO_KIND, MH_AERO, MH_ENGINE_KIND, MH_ENGINES, MH_N_SURFACES, MH_N_ENGINE_INPUTS,
  MH_N_ENGINE_STATES, MH_N_ENGINES, MH_PROPELLANT, MH_N_PROPELLANT, MH_GEOMETRY, MH_SENSORS, MH_N_SENSORS,
- MH_RIGID, MH_TLIMIT, MH_REPORT_FORM, MH_N_OUTPUTS, MH_SIZE) = range(20)
+ MH_RIGID, MH_TLIMIT, MH_REPORT_FORM, MH_N_OUTPUTS, MH_DISPERSED, MH_SIZE) = range(21)
+
+# Per-aircraft variations of a batch (Monte Carlo runs), one row per aircraft: the mass properties
+# (mass_at's MS_* order), multipliers of the six steady coefficients (CD CY CL Cl Cm Cn) and of the
+# thrust.  MH_DISPERSED says which parts of the row are used (bits).
+D_MASS, D_AERO, D_THRUST, D_SIZE = 0, MS_SIZE, MS_SIZE + 6, MS_SIZE + 7
+DISPERSED_MASS, DISPERSED_AERO, DISPERSED_THRUST = 1, 2, 4
 
 STATUS_OK, STATUS_ALTITUDE = 0, 1
 
@@ -134,13 +140,16 @@ def _cross(a0, a1, a2, b0, b1, b2, out):
     out[2] = a0 * b1 - a1 * b0
 
 
-@kernel("int64(float64[:], float64[:], float64[:], float64[:], float64[:], int64[:], boolean, float64[:], "
-        "float64[:], float64[:, :], int64[:], float64[:, :])")
-def evaluate_aircraft(x, u, wind_ned, gust_body, fdata, idata, want_outputs, xdot, out, m_total, counts, seen):
+@kernel("int64(float64[:], float64[:], float64[:], float64[:], float64[:], int64[:], float64[:], boolean, "
+        "float64[:], float64[:], float64[:, :], int64[:], float64[:, :])")
+def evaluate_aircraft(x, u, wind_ned, gust_body, fdata, idata, dispersion, want_outputs, xdot, out, m_total, counts,
+                      seen):
     """x_dot (``xdot``), the outputs (``out``, :func:`output_names` order) and [M] of eq. [RH 2.29] of one aircraft.
 
-    ``wind_ned`` steady wind (ft/s, local NED), ``gust_body`` turbulence (ft/s, body axes).  Returns a status.
+    ``wind_ned`` steady wind (ft/s, local NED), ``gust_body`` turbulence (ft/s, body axes), ``dispersion``
+    this aircraft's row of variations (``D_*``, used as ``MH_DISPERSED`` says).  Returns a status.
     """
+    dispersed = idata[MH_DISPERSED]
     h, lat = x[S.H], x[S.LAT]
     if not (H_MIN_FT <= h <= H_MAX_FT):
         return STATUS_ALTITUDE
@@ -158,6 +167,9 @@ def evaluate_aircraft(x, u, wind_ned, gust_body, fdata, idata, want_outputs, xdo
         propellant += x[idata[idata[MH_PROPELLANT] + i]]
     ms = np.empty(MS_SIZE)
     mass_at(fdata, idata, idata[MH_MASS], propellant, ms)
+    if dispersed & DISPERSED_MASS:
+        for i in range(MS_SIZE):
+            ms[i] = dispersion[D_MASS + i]
     mass = ms[MS_MASS]
     inertia = np.empty((3, 3))
     for i in range(3):
@@ -245,6 +257,11 @@ def evaluate_aircraft(x, u, wind_ned, gust_body, fdata, idata, want_outputs, xdo
         engines_evaluate(idata[MH_ENGINE_KIND], fdata, idata, idata[MH_ENGINES], x[S.N_RIGID:S.N_RIGID + n_eng_st],
                          u[n_surf:n_surf + n_eng_in], h, mach, idata[MH_TLIMIT] != 0, thrust[:n_engines], f_arc,
                          xdot[S.N_RIGID:S.N_RIGID + n_eng_st], plaf[:n_engines], counts, seen)
+        if dispersed & DISPERSED_THRUST:      # the forces are linear in each engine's thrust
+            for k in range(n_engines):
+                thrust[k] *= dispersion[D_THRUST]
+            for i in range(6):
+                f_arc[i] *= dispersion[D_THRUST]
         m_r_f = np.empty(3)
         _cross(rx, ry, rz, f_arc[0], f_arc[1], f_arc[2], m_r_f)
         for i in range(3):
@@ -263,6 +280,9 @@ def evaluate_aircraft(x, u, wind_ned, gust_body, fdata, idata, want_outputs, xdo
         surfaces[i] = u[i]
     aero_coefficients(idata[MH_AERO_KIND], fdata, idata, idata[MH_AERO], ain, surfaces, idata[MH_RIGID] != 0, coef,
                       counts, seen)
+    if dispersed & DISPERSED_AERO:
+        for i in range(6):
+            coef[i] *= dispersion[D_AERO + i]
     f_aero = np.empty(6)
     m_apparent = np.empty((6, 6))
     r_arc = np.empty(3)
@@ -367,19 +387,24 @@ def evaluate_aircraft(x, u, wind_ned, gust_body, fdata, idata, want_outputs, xdo
     return STATUS_OK
 
 
-@kernel("void(float64[:, :], float64[:, :], float64[:, :], float64[:, :], float64[:], int64[:], boolean, "
-        "float64[:, :], float64[:, :], float64[:, :, :], int64[:, :], float64[:, :, :], int64[:])", parallel=True)
-def evaluate_batch(x, u, wind_ned, gust_body, fdata, idata, want_outputs, xdot, out, m_total, counts, seen, status):
+@kernel("void(float64[:, :], float64[:, :], float64[:, :], float64[:, :], float64[:], int64[:], float64[:, :], "
+        "boolean, float64[:, :], float64[:, :], float64[:, :, :], int64[:, :], float64[:, :, :], int64[:])",
+        parallel=True)
+def evaluate_batch(x, u, wind_ned, gust_body, fdata, idata, dispersion, want_outputs, xdot, out, m_total, counts, seen,
+                   status):
     """:func:`evaluate_aircraft` for each row of ``x``/``u``/``wind_ned``/``gust_body``, aircraft in parallel."""
     for k in numba.prange(x.shape[0]):
-        status[k] = evaluate_aircraft(x[k], u[k], wind_ned[k], gust_body[k], fdata, idata, want_outputs, xdot[k],
-                                      out[k], m_total[k], counts[k], seen[k])
+        status[k] = evaluate_aircraft(x[k], u[k], wind_ned[k], gust_body[k], fdata, idata,
+                                      dispersion[k % dispersion.shape[0]], want_outputs, xdot[k], out[k], m_total[k],
+                                      counts[k], seen[k])
 
 
-@kernel("void(float64[:, :], float64[:, :], float64[:, :], float64[:, :], float64[:], int64[:], boolean, "
-        "float64[:, :], float64[:, :], float64[:, :, :], int64[:, :], float64[:, :, :], int64[:])")
-def evaluate_serial(x, u, wind_ned, gust_body, fdata, idata, want_outputs, xdot, out, m_total, counts, seen, status):
+@kernel("void(float64[:, :], float64[:, :], float64[:, :], float64[:, :], float64[:], int64[:], float64[:, :], "
+        "boolean, float64[:, :], float64[:, :], float64[:, :, :], int64[:, :], float64[:, :, :], int64[:])")
+def evaluate_serial(x, u, wind_ned, gust_body, fdata, idata, dispersion, want_outputs, xdot, out, m_total, counts, seen,
+                    status):
     """:func:`evaluate_batch` on one thread: few aircraft cost less than starting the threads."""
     for k in range(x.shape[0]):
-        status[k] = evaluate_aircraft(x[k], u[k], wind_ned[k], gust_body[k], fdata, idata, want_outputs, xdot[k],
-                                      out[k], m_total[k], counts[k], seen[k])
+        status[k] = evaluate_aircraft(x[k], u[k], wind_ned[k], gust_body[k], fdata, idata,
+                                      dispersion[k % dispersion.shape[0]], want_outputs, xdot[k], out[k], m_total[k],
+                                      counts[k], seen[k])

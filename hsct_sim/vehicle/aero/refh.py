@@ -183,7 +183,7 @@ class RefHAero:
 
     def coefficients(self, inp: AeroInputs, rigid: bool) -> AeroCoefficients:
         """Stability-frame coefficients about the ARC for a batch of aircraft (through :func:`refh_coefficients`)."""
-        from .kernels import evaluate_coefficients   # the dispatcher imports this module's kernel
+        from .kernels import evaluate_coefficients  # the dispatcher imports this module's kernel
         return evaluate_coefficients(self, inp, rigid)
 
     def pack(self, kd: KernelData) -> int:
