@@ -175,8 +175,8 @@ def _compiled_steps(stepper, inputs, n_steps, record_every, progress, every, rec
     if hasattr(inputs, "over"):
         u_cmd = inputs.over(times)
     else:
-        u_cmd = np.array([np.asarray(inputs(t), dtype=float) for t in times]).reshape(n_steps, -1, model.n_inputs)
-    u_cmd = np.ascontiguousarray(np.broadcast_to(u_cmd.reshape(n_steps, -1, model.n_inputs),
+        u_cmd = np.array([np.broadcast_to(np.asarray(inputs(t), dtype=float), (n, model.n_inputs)) for t in times])
+    u_cmd = np.ascontiguousarray(np.broadcast_to(u_cmd[:, None, :] if u_cmd.ndim == 2 else u_cmd,
                                                  (n_steps, n, model.n_inputs)))
     u = np.minimum(np.maximum(u_cmd, stepper.input_min), stepper.input_max)
     if not (u == u_cmd).all():
