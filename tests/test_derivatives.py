@@ -26,6 +26,7 @@ from hsct_sim.analysis.trim import TrimRequest, trim
 from hsct_sim.core.config_io import config_dir
 from hsct_sim.tp2835 import derivatives as D
 from hsct_sim.tp2835.interface import default_interface, interface_for
+from hsct_sim.vehicle.aero.refh import UNSTEADY_TABLES, RefHAero
 from hsct_sim.vehicle.mass import mass_properties
 from hsct_sim.vehicle.model import AircraftModel
 from hsct_sim.vehicle.vehicle import load_vehicle
@@ -111,18 +112,13 @@ def test_round_trip_f15_is_exact(f15_turn, tmp_path):
     assert ea.max() < 1e-6 and eb.max() < 1e-6
 
 
-class _SteadyOnly:
-    """Reference H aerodynamics without its unsteady derivatives (see the module docstring)."""
-
-    def __init__(self, aero):
-        self.aero, self.surface_names = aero, aero.surface_names
-
-    def coefficients(self, inp, rigid=True):
-        c = self.aero.coefficients(inp, rigid)
-        for f in dataclasses.fields(c):
-            if "dot" in f.name:
-                setattr(c, f.name, np.zeros_like(getattr(c, f.name)))
-        return c
+def _steady_only(aero):
+    """Reference H aerodynamics without its unsteady derivatives (see the module docstring): the same data,
+    the unsteady tables zero."""
+    tables = {name: dataclasses.replace(t, values=np.zeros_like(t.values)) if name in UNSTEADY_TABLES else t
+              for name, t in aero.tables.items()}
+    return RefHAero(tables, {"S_ft2": aero.S_ft2, "b_ft": aero.b_ft, "cbar_ft": aero.cbar_ft}, aero.flex_groups,
+                    aero.source)
 
 
 def test_round_trip_reference_h(tmp_path):
@@ -135,7 +131,7 @@ def test_round_trip_reference_h(tmp_path):
     assert ea.max() < 0.04 and eb.max() < 0.04
     assert lm.state_names[np.unravel_index(np.argmax(ea), ea.shape)[0]] == "p"
     # Without the unsteady terms the read-back reproduces the model.
-    v = dataclasses.replace(load_vehicle("refh"), aero=_SteadyOnly(load_vehicle("refh").aero))
+    v = dataclasses.replace(load_vehicle("refh"), aero=_steady_only(load_vehicle("refh").aero))
     m0 = _model("refh", "MCR", v)
     m0.mass_set_name = "MCR"
     r0 = trim(m0, TrimRequest("straight_level", {"mach": 0.87, "h_ft": 31000.0}))

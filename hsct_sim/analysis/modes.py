@@ -94,7 +94,9 @@ def _mode(lam, grp, share) -> Mode:
     if g("engine") > 0.5:
         name = "engine"
     elif g("position") + g("psi") >= 0.5:
-        name = "heading" if g("psi") > g("position") else "position"
+        # On the rotating Earth heading and latitude share one neutral oscillation half and half: a tie,
+        # which rounding must not decide; it moves the position, so it is named so.
+        name = "heading" if g("psi") > g("position") + 1e-6 else "position"
     elif not oscillatory and g("h") > 0.5:
         name = "height"
     elif longit >= lateral:

@@ -119,7 +119,9 @@ def simulate(model: AircraftModel, x0, inputs, t_final_s: float, dt_s: float, me
     def history(stopped=None):
         return _history(model, stepper, rec, clamped_before, stopped)
     try:
-        if feedback is None and stepper.compiled:
+        # A schedule known ahead (InputSchedule.over) runs in compiled calls; any other callable is called at
+        # each step, when the step starts, as before.
+        if feedback is None and stepper.compiled and hasattr(inputs, "over"):
             _compiled_steps(stepper, inputs, n_steps, record_every, progress, every, rec)
         for k in range(stepper.k, n_steps + 1):
             t, x = stepper.t, stepper.x
@@ -172,10 +174,7 @@ def _compiled_steps(stepper, inputs, n_steps, record_every, progress, every, rec
     """
     model, n = stepper.model, stepper.x.shape[0]
     times = stepper.t0 + stepper.dt_s * np.arange(n_steps)
-    if hasattr(inputs, "over"):
-        u_cmd = inputs.over(times)
-    else:
-        u_cmd = np.array([np.broadcast_to(np.asarray(inputs(t), dtype=float), (n, model.n_inputs)) for t in times])
+    u_cmd = inputs.over(times)
     u_cmd = np.ascontiguousarray(np.broadcast_to(u_cmd[:, None, :] if u_cmd.ndim == 2 else u_cmd,
                                                  (n_steps, n, model.n_inputs)))
     u = np.minimum(np.maximum(u_cmd, stepper.input_min), stepper.input_max)
