@@ -35,6 +35,7 @@ class KernelData:
         self._i: list[int] = []
         self.stacks: list = []          # (stack, first slot)
         self.n_slots = 0
+        self._seen = None              # the initial (lowest, highest) row of `seen`, per slot
 
     def floats(self, values) -> int:
         """Append floats; return the offset of the first in ``fdata``."""
@@ -75,9 +76,10 @@ class KernelData:
     def scratch(self, n_aircraft: int) -> tuple[np.ndarray, np.ndarray]:
         """Per-aircraft out-of-grid ``counts`` (n, slots) and ``seen`` (n, slots, 2) for one kernel call."""
         slots = max(self.n_slots, 1)
-        seen = np.empty((n_aircraft, slots, 2))
-        seen[..., 0], seen[..., 1] = np.inf, -np.inf
-        return np.zeros((n_aircraft, slots), dtype=np.int64), seen
+        if self._seen is None or self._seen.shape[1] != slots:
+            self._seen = np.empty((1, slots, 2))
+            self._seen[..., 0], self._seen[..., 1] = np.inf, -np.inf
+        return np.zeros((n_aircraft, slots), dtype=np.int64), self._seen.repeat(n_aircraft, axis=0)
 
     def absorb(self, counts, seen) -> int:
         """Hand the kernel's out-of-grid counts back to the stacks; return how many lookups went out."""

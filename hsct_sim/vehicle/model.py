@@ -113,6 +113,7 @@ class AircraftModel:
         # A flat Earth has no ECEF position: those columns are left out of the outputs.
         self._output_columns = [(j, name) for j, name in enumerate(self._output_names)
                                 if self.earth.curved or not name.startswith("ecef_")]
+        self._output_keys = [name for _, name in self._output_columns]
         self._kernel = K.pack_model(self)
         self.dispersion = np.zeros((1, K.D_SIZE))
 
@@ -152,8 +153,11 @@ class AircraftModel:
         return len(self._output_names)
 
     def output_dict(self, out) -> dict:
-        """The named outputs of output rows ``out`` (..., n_outputs): {name: out[..., j]}."""
-        return {name: out[..., j] for j, name in self._output_columns}
+        """The named outputs of output rows ``out`` (..., n_outputs): {name: out[..., j]} (contiguous arrays)."""
+        columns = np.moveaxis(out, -1, 0)
+        if len(self._output_columns) < len(self._output_names):
+            columns = columns[[j for j, _ in self._output_columns]]
+        return dict(zip(self._output_keys, np.ascontiguousarray(columns)))
 
     @property
     def n_states(self) -> int:
@@ -211,10 +215,12 @@ class AircraftModel:
         m_total, status = np.empty((n, 6, 6)), np.empty(n, dtype=np.int64)
         counts, seen = kd.scratch(n)
         run = K.evaluate_batch if n >= _PARALLEL_FROM else K.evaluate_serial
-        run(x, u, wind, gust, fdata, idata, self.dispersion, want_outputs, xdot, out, m_total, counts, seen, status)
+        outside = run(x, u, wind, gust, fdata, idata, self.dispersion, want_outputs, xdot, out, m_total, counts, seen,
+                      status)
         if status.any():
             check_altitude(x[status != 0, S.H])
-        kd.absorb(counts, seen)
+        if outside:
+            kd.absorb(counts, seen)
         if not want_outputs:
             return Evaluation(xdot, mass_matrix=m_total)
-        return Evaluation(xdot, self.output_dict(np.ascontiguousarray(out.T).T), m_total)
+        return Evaluation(xdot, self.output_dict(out), m_total)
