@@ -1,8 +1,8 @@
 """Compiling the physics kernels: one decorator, so every kernel is compiled and cached the same way.
 
 Kernels are compiled with numba ahead of their first call (an explicit
-signature), to machine code cached next to the module (``cache=True``), so only
-the first import on a machine pays the compile time.  There is no pure-Python
+signature), to machine code cached in :data:`CACHE_DIR` (``cache=True``), so only
+the first import of a version of the source on a machine pays the compile time.  There is no pure-Python
 fallback: a kernel that does not compile raises :class:`KernelCompileError`
 naming it.
 """
@@ -13,28 +13,53 @@ import os
 from pathlib import Path
 
 import numba
+from numba.core import caching
 
 _KERNEL_LAYERS = ("core", "vehicle", "sim")
+_PACKAGE = Path(__file__).resolve().parent.parent
 
 
 def _cache_dir() -> str:
-    """Where compiled kernels are cached: a folder per version of the package's source.
+    """Where the kernels are cached: a folder per version of the package's source, the same for every copy.
 
     numba checks a cached kernel against its own file only, not against the kernels it calls
-    in other files, so a changed engine kernel would leave a stale model kernel in the cache.
-    Keying the folder by the hash of the source files of the layers that hold kernels makes any
-    change there recompile everything once.  Under ``NUMBA_CACHE_DIR`` if set, else ``~/.cache/hsct_sim/numba``.
+    in other files, so a changed engine kernel would leave a stale model kernel in the cache:
+    keying the folder by the hash of the source files of the layers that hold kernels makes any
+    change there recompile everything once.  And numba keys its caches by the file's absolute
+    path, so a second copy of the same source (a colcon install, a fresh clone) would compile
+    again: this folder does not depend on where the package is.  Under ``NUMBA_CACHE_DIR`` if
+    set, else ``~/.cache/hsct_sim/numba``.
     """
-    package = Path(__file__).resolve().parent.parent
     digest = hashlib.sha1()
-    for path in sorted(p for layer in _KERNEL_LAYERS for p in (package / layer).rglob("*.py")):
-        digest.update(path.relative_to(package).as_posix().encode())
+    for path in sorted(p for layer in _KERNEL_LAYERS for p in (_PACKAGE / layer).rglob("*.py")):
+        digest.update(path.relative_to(_PACKAGE).as_posix().encode())
         digest.update(path.read_bytes())
     root = os.environ.get("NUMBA_CACHE_DIR") or os.path.join(Path.home(), ".cache", "hsct_sim", "numba")
     return os.path.join(root, digest.hexdigest()[:16])
 
 
-numba.config.CACHE_DIR = _cache_dir()
+CACHE_DIR = _cache_dir()
+
+
+class _PackageCacheLocator(caching._SourceFileBackedLocatorMixin, caching._CacheLocator):
+    """numba's cache locator for this package's kernels: :data:`CACHE_DIR`, by module path within the package."""
+
+    def __init__(self, py_func, py_file):
+        self._py_file = py_file
+        self._lineno = py_func.__code__.co_firstlineno
+        self._cache_path = os.path.join(CACHE_DIR, *Path(py_file).resolve().parent.relative_to(_PACKAGE).parts)
+
+    def get_cache_path(self):
+        return self._cache_path
+
+    @classmethod
+    def from_function(cls, py_func, py_file):
+        if not Path(py_file).resolve().is_relative_to(_PACKAGE):
+            return None                   # another library's function: numba's own locators
+        return super().from_function(py_func, py_file)
+
+
+caching.CacheImpl._locator_classes.insert(0, _PackageCacheLocator)
 
 
 class KernelCompileError(RuntimeError):
