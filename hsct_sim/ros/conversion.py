@@ -248,6 +248,3 @@ class MessageFactory:
         return Clock(clock=stamp(t))
 
 
-def outputs_scalar(ev_outputs: dict) -> dict:
-    """Outputs of a one-aircraft evaluation as plain floats."""
-    return {k: float(v[0]) for k, v in ev_outputs.items()}

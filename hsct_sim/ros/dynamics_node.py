@@ -252,7 +252,7 @@ class DynamicsNode(ConfiguredNode):
     def _publish_latched(self):
         t = self.engine.t
         try:                    # the weight and CG at this (re)start: a rocket's change with the propellant
-            o = messages.outputs_scalar(self.engine.evaluation().outputs)
+            o = self.engine.evaluation().output_scalars()
         except StepRefused:
             o = None
         info = self.factory.vehicle_info(t, self.cfg.lockstep, o)
@@ -399,7 +399,7 @@ class DynamicsNode(ConfiguredNode):
         ev = e.evaluation()
         k, t = e.k, e.t
         x, u = e.x[0], e.u
-        o = messages.outputs_scalar(ev.outputs)
+        o = ev.output_scalars()
         every = self._every
 
         post = ("applied",)      # the inputs integrated from t on: known once the commands for t are in
@@ -536,7 +536,7 @@ class DynamicsNode(ConfiguredNode):
         if np.all(np.isfinite(x)) and np.all(np.isfinite(u)):
             try:
                 ev = self.model.evaluate(x[None, :], u[None, :], self.engine.wind_ned_fps)
-                res.trimmed_state = self.factory.flight_state(0.0, 0, x, messages.outputs_scalar(ev.outputs),
+                res.trimmed_state = self.factory.flight_state(0.0, 0, x, ev.output_scalars(),
                                                               (0.0, 0.0, 0.0), {})
             except Exception as exc:  # keep the arrays; say why the named state is empty
                 res.message += f" (no named state: {exc})"

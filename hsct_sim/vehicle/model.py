@@ -32,7 +32,7 @@ values at the start of the run.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -59,13 +59,30 @@ class ModelOptions:
             raise ValueError(f"translational_form must be 'inertial' or 'report', got {self.translational_form!r}")
 
 
-@dataclass
 class Evaluation:
-    """Everything one model evaluation computed (arrays batched over aircraft)."""
+    """Everything one model evaluation computed (arrays batched over aircraft).
 
-    xdot: np.ndarray
-    outputs: dict = field(default_factory=dict)
-    mass_matrix: np.ndarray | None = None   # total [M] of eq. [RH 2.29], inertial + apparent, (n, 6, 6)
+    ``xdot`` (n, n_states); ``outputs`` {name: (n,)}; ``mass_matrix`` the total [M] of eq. [RH 2.29],
+    inertial + apparent, (n, 6, 6).  The outputs are named when first asked for: a caller that wants
+    one aircraft's numbers takes :meth:`output_scalars` without building the arrays.
+    """
+
+    def __init__(self, xdot, outputs: dict | None = None, mass_matrix=None, rows=None, names=()):
+        self.xdot, self.mass_matrix = xdot, mass_matrix
+        self._outputs, self._rows, self._names = outputs, rows, names
+
+    @property
+    def outputs(self) -> dict:
+        if self._outputs is None:
+            rows = np.zeros((0, len(self._names))) if self._rows is None else self._rows
+            self._outputs = dict(zip(self._names, np.ascontiguousarray(rows.T)))
+        return self._outputs
+
+    def output_scalars(self, aircraft: int = 0) -> dict:
+        """One aircraft's outputs as floats, {name: value}."""
+        if self._outputs is None and self._rows is not None:
+            return dict(zip(self._names, self._rows[aircraft].tolist()))
+        return {k: float(v[aircraft]) for k, v in self.outputs.items()}
 
 
 def _rows(value, n: int, width: int) -> np.ndarray:
@@ -154,7 +171,7 @@ class AircraftModel:
 
     def output_dict(self, out) -> dict:
         """The named outputs of output rows ``out`` (..., n_outputs): {name: out[..., j]} (contiguous arrays)."""
-        columns = np.moveaxis(out, -1, 0)
+        columns = out.transpose((out.ndim - 1,) + tuple(range(out.ndim - 1)))
         if len(self._output_columns) < len(self._output_names):
             columns = columns[[j for j, _ in self._output_columns]]
         return dict(zip(self._output_keys, np.ascontiguousarray(columns)))
@@ -217,10 +234,12 @@ class AircraftModel:
         run = K.evaluate_batch if n >= _PARALLEL_FROM else K.evaluate_serial
         outside = run(x, u, wind, gust, fdata, idata, self.dispersion, want_outputs, xdot, out, m_total, counts, seen,
                       status)
-        if status.any():
+        if outside < 0:
             check_altitude(x[status != 0, S.H])
         if outside:
             kd.absorb(counts, seen)
         if not want_outputs:
             return Evaluation(xdot, mass_matrix=m_total)
-        return Evaluation(xdot, self.output_dict(out), m_total)
+        if len(self._output_columns) < out.shape[1]:
+            out = out[:, [j for j, _ in self._output_columns]]
+        return Evaluation(xdot, None, m_total, out, self._output_keys)

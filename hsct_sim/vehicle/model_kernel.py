@@ -394,26 +394,29 @@ def evaluate_batch(x, u, wind_ned, gust_body, fdata, idata, dispersion, want_out
                    status):
     """:func:`evaluate_aircraft` for each row of ``x``/``u``/``wind_ned``/``gust_body``, aircraft in parallel.
 
-    Returns how many table lookups fell outside their grids (``counts`` says which).
+    Returns how many table lookups fell outside their grids (``counts`` says which), or -1 if the model
+    refused an aircraft's state (``status`` says which).
     """
-    outside = 0
+    outside, refused = 0, 0
     for k in numba.prange(x.shape[0]):
         status[k] = evaluate_aircraft(x[k], u[k], wind_ned[k], gust_body[k], fdata, idata,
                                       dispersion[k % dispersion.shape[0]], want_outputs, xdot[k], out[k], m_total[k],
                                       counts[k], seen[k])
         outside += counts[k].sum()
+        refused += status[k] != 0
 
-    return outside
+    return -1 if refused else outside
 
 @kernel("int64(float64[:, :], float64[:, :], float64[:, :], float64[:, :], float64[:], int64[:], float64[:, :], "
         "boolean, float64[:, :], float64[:, :], float64[:, :, :], int64[:, :], float64[:, :, :], int64[:])")
 def evaluate_serial(x, u, wind_ned, gust_body, fdata, idata, dispersion, want_outputs, xdot, out, m_total, counts, seen,
                     status):
     """:func:`evaluate_batch` on one thread: few aircraft cost less than starting the threads."""
-    outside = 0
+    outside, refused = 0, 0
     for k in range(x.shape[0]):
         status[k] = evaluate_aircraft(x[k], u[k], wind_ned[k], gust_body[k], fdata, idata,
                                       dispersion[k % dispersion.shape[0]], want_outputs, xdot[k], out[k], m_total[k],
                                       counts[k], seen[k])
         outside += counts[k].sum()
-    return outside
+        refused += status[k] != 0
+    return -1 if refused else outside
