@@ -31,9 +31,9 @@ looked-up values is a compiled kernel, :func:`refh_coefficients`, one aircraft p
 from __future__ import annotations
 
 import numpy as np
-import yaml
 
 from ...core.compiled import kernel
+from ...core.config_io import load_yaml
 from ...core.kernel_data import KernelData, stack_lookup
 from ...core.tables import DataFileError, Table, TableStack
 from .coefficients import UNSTEADY_LAT, UNSTEADY_LONG, AeroCoefficients, AeroInputs
@@ -117,15 +117,7 @@ class RefHAero:
     def from_file(cls, path) -> "RefHAero":
         """Load ``aero.yaml``; a missing, unknown or malformed field raises DataFileError."""
         source = str(path)
-        try:
-            with open(path, "r", encoding="utf-8") as fh:
-                doc = yaml.safe_load(fh)
-        except OSError as exc:
-            raise DataFileError(source, "<file>", f"cannot read: {exc}") from None
-        except yaml.YAMLError as exc:
-            raise DataFileError(source, "<file>", f"not valid YAML: {exc}") from None
-        if not isinstance(doc, dict):
-            raise DataFileError(source, "<root>", "must be a mapping")
+        doc = load_yaml(path)             # libyaml's parser: this file is most of a start-up's parsing
         unknown = set(doc) - _TOP_KEYS
         if unknown:
             raise DataFileError(source, sorted(unknown)[0], f"unknown top-level key; allowed {sorted(_TOP_KEYS)}")
