@@ -47,7 +47,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .compiled import kernel
+from .compiled import elementwise, kernel
 from .config_io import config_dir, load_yaml
 from .kernel_data import KernelData, stack_lookup
 from .tables import DataFileError, Table, TableStack
@@ -105,13 +105,13 @@ def dryden_psd(omega_rad_s, vt_fps, sigma, L, component):
     raise ValueError(f"component must be 'u', 'v' or 'w', got {component!r}")
 
 
-@kernel("float64(float64)")
+@elementwise
 def _one_minus_exp_over_x(x):
     """(1 - e^-x) / x, equal to 1 at x = 0 (V = 0 freezes the filter)."""
     return -math.expm1(-x) / x if x > 0.0 else 1.0
 
 
-@kernel("float64(float64)")
+@elementwise
 def _one_minus_exp_1px_over_x2(x):
     """(1 - e^-x (1 + x)) / x^2; the series avoids cancellation at small x."""
     if x > 1e-3:
@@ -119,7 +119,7 @@ def _one_minus_exp_1px_over_x2(x):
     return 0.5 - x / 3.0 + x * x / 8.0 - x**3.0 / 30.0
 
 
-@kernel("UniTuple(float64, 2)(float64)")
+@elementwise
 def zoh_longitudinal(x):
     """ZOH step of eq. [RH 7.1] in the unit-variance state z = u_g / sigma_u.
 
@@ -131,7 +131,7 @@ def zoh_longitudinal(x):
     return math.exp(-x), math.sqrt(2.0 * x) * _one_minus_exp_over_x(x)
 
 
-@kernel("UniTuple(float64, 4)(float64)")
+@elementwise
 def zoh_lateral(x):
     """ZOH step of eq. [RH 7.2] in scaled states s with stationary covariance _LAT_COV.
 
