@@ -66,17 +66,50 @@ class KernelCompileError(RuntimeError):
     """A physics kernel could not be compiled."""
 
 
-def kernel(signature: str, parallel: bool = False):
+def kernel(signature: str, parallel: bool = False, on_first_call: bool = False):
     """``@kernel("void(float64[:], float64[:, :])")``: compile the function now, cached, without the GIL.
 
     ``parallel``: the kernel's ``numba.prange`` loops run on all cores (batches of aircraft).
+    ``on_first_call``: compile it (or load it from the cache) when Python first calls it, not at import:
+    for the large entry points a run may never use (a parallel build, a batch API); such a kernel is
+    called from Python only.
     """
     def compile_(fn):
-        try:
-            return numba.njit(signature, cache=True, nogil=True, error_model="numpy", parallel=parallel)(fn)
-        except Exception as exc:
-            raise KernelCompileError(f"numba could not compile the kernel {fn.__module__}.{fn.__qualname__} "
-                                     f"({signature}): {exc}") from exc
+        if on_first_call:
+            return _FirstCall(fn, signature, parallel)
+        return _compile(fn, signature, parallel)
+    return compile_
+
+
+def _compile(fn, signature: str, parallel: bool):
+    try:
+        return numba.njit(signature, cache=True, nogil=True, error_model="numpy", parallel=parallel)(fn)
+    except Exception as exc:
+        raise KernelCompileError(f"numba could not compile the kernel {fn.__module__}.{fn.__qualname__} "
+                                 f"({signature}): {exc}") from exc
+
+
+class _FirstCall:
+    """A kernel compiled with its signature when first called (see :func:`kernel`)."""
+
+    def __init__(self, fn, signature: str, parallel: bool):
+        self.__wrapped__, self.__doc__, self.__name__ = fn, fn.__doc__, fn.__name__
+        self._signature, self._parallel, self._compiled = signature, parallel, None
+
+    def __call__(self, *args):
+        if self._compiled is None:
+            self._compiled = _compile(self.__wrapped__, self._signature, self._parallel)
+        return self._compiled(*args)
+
+
+def part(signature: str):
+    """``@part("int64(float64[:], ...)")``: a function only kernels call, compiled into them.
+
+    Not compiled on its own: it costs nothing at import, and each kernel that calls it holds its
+    code.  ``signature`` says what the callers pass (numba types it from them).
+    """
+    def compile_(fn):
+        return numba.njit(cache=True, nogil=True, error_model="numpy")(fn)
     return compile_
 
 

@@ -21,7 +21,7 @@ import numba
 import numpy as np
 
 from ..core import state as S
-from ..core.compiled import kernel
+from ..core.compiled import kernel, part
 from ..core.turbulence import dryden_step
 from ..vehicle.model_kernel import evaluate_aircraft
 
@@ -34,8 +34,8 @@ def method_code(name: str) -> int | None:
     return _METHODS.get(name)
 
 
-@kernel("int64(float64[:], float64[:], float64[:], float64[:], float64[:], int64[:], float64[:], int64, float64, "
-        "boolean, float64[:], float64[:], float64[:, :], int64[:], float64[:, :])")
+@part("int64(float64[:], float64[:], float64[:], float64[:], float64[:], int64[:], float64[:], int64, float64, "
+      "boolean, float64[:], float64[:], float64[:, :], int64[:], float64[:, :])")
 def advance_aircraft(x, u, wind, gust, fdata, idata, dispersion, method, dt_s, want_outputs, x_new, out, m_total,
                      counts, seen):
     """One step of one aircraft from ``x`` into ``x_new``; outputs at the step's start into ``out``.
@@ -140,8 +140,8 @@ def _named(fn, name: str):
 
 #: The loop on one thread, and with the aircraft of each step spread over the cores; a batch needs enough
 #: aircraft to pay for starting the threads at every step (see :data:`PARALLEL_FROM`).
-run_steps_serial = kernel(_SIGNATURE)(_named(_run_steps, "run_steps_serial"))
-run_steps_parallel = kernel(_SIGNATURE, parallel=True)(_named(_run_steps, "run_steps_parallel"))
+run_steps_serial = kernel(_SIGNATURE, on_first_call=True)(_named(_run_steps, "run_steps_serial"))
+run_steps_parallel = kernel(_SIGNATURE, parallel=True, on_first_call=True)(_named(_run_steps, "run_steps_parallel"))
 PARALLEL_FROM = 64
 
 

@@ -22,7 +22,7 @@ import numpy as np
 
 from ..core import state as S
 from ..core.atmosphere import H_MAX_FT, H_MIN_FT, atmosphere_point
-from ..core.compiled import kernel
+from ..core.compiled import kernel, part
 from ..core.earth import j2_gravity_ned, radii_of_curvature
 from ..core.kernel_data import KernelData
 from ..core.rigid_body import accelerations_one
@@ -140,8 +140,8 @@ def _cross(a0, a1, a2, b0, b1, b2, out):
     out[2] = a0 * b1 - a1 * b0
 
 
-@kernel("int64(float64[:], float64[:], float64[:], float64[:], float64[:], int64[:], float64[:], boolean, "
-        "float64[:], float64[:], float64[:, :], int64[:], float64[:, :])")
+@part("int64(float64[:], float64[:], float64[:], float64[:], float64[:], int64[:], float64[:], boolean, "
+      "float64[:], float64[:], float64[:, :], int64[:], float64[:, :])")
 def evaluate_aircraft(x, u, wind_ned, gust_body, fdata, idata, dispersion, want_outputs, xdot, out, m_total, counts,
                       seen):
     """x_dot (``xdot``), the outputs (``out``, :func:`output_names` order) and [M] of eq. [RH 2.29] of one aircraft.
@@ -389,7 +389,7 @@ def evaluate_aircraft(x, u, wind_ned, gust_body, fdata, idata, dispersion, want_
 
 @kernel("int64(float64[:, :], float64[:, :], float64[:, :], float64[:, :], float64[:], int64[:], float64[:, :], "
         "boolean, float64[:, :], float64[:, :], float64[:, :, :], int64[:, :], float64[:, :, :], int64[:])",
-        parallel=True)
+        parallel=True, on_first_call=True)
 def evaluate_batch(x, u, wind_ned, gust_body, fdata, idata, dispersion, want_outputs, xdot, out, m_total, counts, seen,
                    status):
     """:func:`evaluate_aircraft` for each row of ``x``/``u``/``wind_ned``/``gust_body``, aircraft in parallel.
@@ -408,7 +408,8 @@ def evaluate_batch(x, u, wind_ned, gust_body, fdata, idata, dispersion, want_out
     return -1 if refused else outside
 
 @kernel("int64(float64[:, :], float64[:, :], float64[:, :], float64[:, :], float64[:], int64[:], float64[:, :], "
-        "boolean, float64[:, :], float64[:, :], float64[:, :, :], int64[:, :], float64[:, :, :], int64[:])")
+        "boolean, float64[:, :], float64[:, :], float64[:, :, :], int64[:, :], float64[:, :, :], int64[:])",
+        on_first_call=True)
 def evaluate_serial(x, u, wind_ned, gust_body, fdata, idata, dispersion, want_outputs, xdot, out, m_total, counts, seen,
                     status):
     """:func:`evaluate_batch` on one thread: few aircraft cost less than starting the threads."""
