@@ -184,12 +184,12 @@ class TableStack:
 class TableExcursions:
     """Which input of which table went how far outside its grid, and when, over a run.
 
-    Built on the table stacks an object holds (a model's components, found by walking their attributes
-    once); :meth:`mark` is called at every step and costs one comparison when nothing went out.
+    Built on the table stacks a model's kernel data hold (:class:`~hsct_sim.core.kernel_data.KernelData`);
+    :meth:`mark` is called at every step and costs one comparison when nothing went out.
     """
 
-    def __init__(self, root):
-        self.stacks = _stacks_of(root)
+    def __init__(self, kernel_data: KernelData):
+        self.stacks = sorted({id(s): s for s, _ in kernel_data.stacks}.values(), key=lambda s: (s.source, s.names))
         self._total = _OUTSIDE_TOTAL[0]
         self._last = [list(s.axis_out_counts) for s in self.stacks]
         self.first_t = [[None] * len(s.axis_names) for s in self.stacks]
@@ -254,26 +254,6 @@ def excursion_lines(report) -> list:
         lines.append(f"{r['input']} went {' and '.join(parts)} (grid {lo:g} to {hi:g}) in {r['tables']} "
                      f"[{r['source']}]: {r['lookups']} lookups held at the edge{when}")
     return lines
-
-
-def _stacks_of(root) -> list:
-    """Every TableStack reachable from ``root`` through object attributes, lists, tuples and dicts (once each)."""
-    found, seen, todo = [], set(), [root]
-    while todo:
-        obj = todo.pop()
-        if id(obj) in seen or obj is None or isinstance(obj, (str, bytes, int, float, np.ndarray)):
-            continue
-        seen.add(id(obj))
-        if isinstance(obj, TableStack):
-            found.append(obj)
-            continue
-        if isinstance(obj, dict):
-            todo.extend(obj.values())
-        elif isinstance(obj, (list, tuple)):
-            todo.extend(obj)
-        elif hasattr(obj, "__dict__") and type(obj).__module__.startswith("hsct_sim"):
-            todo.extend(vars(obj).values())
-    return sorted(found, key=lambda s: (s.source, s.names))
 
 
 @kernel("void(float64[:, :], float64[:], int64[:], int64, float64[:, :], int64[:], float64[:, :])")

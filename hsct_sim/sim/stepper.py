@@ -77,7 +77,7 @@ class Stepper:
         self.wind_ned_fps = wind_ned_fps
         self.turbulence = turbulence
         self.input_min, self.input_max = np.asarray(model.input_min, float), np.asarray(model.input_max, float)
-        self.excursions = TableExcursions(model)
+        self.excursions = TableExcursions(model.kernel_data[0])
         self.clamped = {}            # input name -> [first t, last t, most commanded, count of steps]
         self.x = np.zeros((1, model.n_states))
         self.t0, self.k = 0.0, 0
