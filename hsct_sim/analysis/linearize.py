@@ -37,7 +37,6 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from ..core import state as S
-from ..core.accelerometers import cg_load_factors, sensor_load_factors
 from ..core.units import si_name, to_si, unit_of_name
 from . import preferred as P
 
@@ -250,24 +249,24 @@ def default_outputs(model, preferred: bool) -> list:
 
 
 def _load_factor_gradient(model, x0, name):
-    """d(accelerometer output)/d(x_dot) of eqs. [RH 6.1-6.2]: linear in the body accelerations."""
+    """d(accelerometer output)/d(x_dot) of eqs. [RH 6.1-6.2]: linear in the body accelerations.
+
+    At the CG n = (V_dot + omega x V - g_body) / g_ref with the vertical axis up, so each axis takes its own
+    acceleration over g_ref (the vertical one negated); a sensor at r from the CG adds omega_dot x r over
+    g_ref, the same way ([RH 6.2]); gravity and the rate terms do not depend on x_dot.
+    """
     g_row = np.zeros(model.n_states)
     axis = "xyz".index(name[1])
-    sensor = None if name in ("nx_g", "ny_g", "nz_g") else int(name.split("_s")[1].split("_")[0]) - 1
-    x = x0[None]
-    # The outputs are affine in x_dot with slope 1/g_ref; gravity itself drops out of the difference.
-    g = model.earth.accelerometer_reference_fps2(model.earth.gravity_fps2(x[:, S.H], x[:, S.LAT]))
-    base = np.zeros((1, 6))
-    for j in range(6):
-        vd = base.copy()
-        vd[0, j] = 1.0
-        def value(v):
-            n_cg = cg_load_factors(v[:, :3], x[:, S.VEL], x[:, S.RATES], np.zeros((1, 3)), g)
-            if sensor is None:
-                return n_cg[0, axis]
-            ns = sensor_load_factors(n_cg, x[:, S.RATES], v[:, 3:], g, model.sensor_offsets_ft)
-            return ns[0, sensor, axis]
-        g_row[j] = value(vd) - value(base)
+    up = -1.0 if axis == 2 else 1.0
+    g_ref = float(np.ravel(model.earth.accelerometer_reference_fps2(
+        model.earth.gravity_fps2(x0[None, S.H], x0[None, S.LAT])))[0])
+    g_row[axis] = up / g_ref
+    if name not in ("nx_g", "ny_g", "nz_g"):
+        r = model.sensor_offsets_ft[int(name.split("_s")[1].split("_")[0]) - 1]
+        for j in range(3):
+            e = np.zeros(3)
+            e[j] = 1.0
+            g_row[3 + j] = up * np.cross(e, r)[axis] / g_ref
     return g_row
 
 

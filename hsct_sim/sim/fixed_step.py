@@ -142,7 +142,7 @@ def _named(fn, name: str):
 #: aircraft to pay for starting the threads at every step (see :data:`PARALLEL_FROM`).
 run_steps_serial = kernel(_SIGNATURE, on_first_call=True)(_named(_run_steps, "run_steps_serial"))
 run_steps_parallel = kernel(_SIGNATURE, parallel=True, on_first_call=True)(_named(_run_steps, "run_steps_parallel"))
-PARALLEL_FROM = 64
+PARALLEL_FROM = 256
 
 
 def run_steps(x, *args):

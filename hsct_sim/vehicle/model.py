@@ -44,8 +44,9 @@ from . import model_kernel as K
 from .mass import MS_SIZE, MassModel, MassProperties, mass_row
 from .vehicle import Vehicle
 
-# From this many aircraft a batch is evaluated on all cores (below it starting the threads costs more).
-_PARALLEL_FROM = 64
+# From this many aircraft a batch is evaluated on all cores: below it waking the threads costs more than
+# they save (measured with 87 aircraft, a linear model: 1.1 ms on one thread, 10 ms on two of a busy machine).
+_PARALLEL_FROM = 256
 
 
 @dataclass(frozen=True)
