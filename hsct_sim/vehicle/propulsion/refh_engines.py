@@ -29,12 +29,21 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ...core.compiled import kernel
 from ...core.config_io import check_keys, load_yaml, number, require
-from ...core.frames import cross
+from ...core.kernel_data import KernelData, stack_lookup
 from ...core.tables import DataFileError, Table, TableStack
-from .engine_set import EngineSet
+from .engine_set import ENGINES_REFH, EngineSet, clip, packed
 
 _ENGINE_KEYS = {"name", "bs_in", "bl_in", "wl_in", "incidence_deg", "toe_deg"}
+
+# Header of a PLA engine set in idata from its pack offset o (the thrust lines, shared by every PlaEngines):
+# engine count k, then the offset in fdata of the positions (k, 3; ft from the ARC) followed by the unit
+# thrust axes (k, 3), body axes.  Each engine set puts its own entries after these.
+PLA_COUNT, PLA_GEOMETRY = 0, 1
+# Engines (this module) after those: offset in fdata of the ENG_F_* constants, thrust-limit stack descriptor.
+ENG_FLOATS, ENG_LIMITS = 2, 3
+ENG_F_ZERO, ENG_F_POLE, ENG_F_LAG, ENG_F_RATE, ENG_F_PLA_MIN, ENG_F_PLA_MAX, ENG_F_OFF_MAX, ENG_F_OFF_MIN = range(8)
 
 
 def settled_thrust_range_lbf(engines, states, h_ft, mach, tlimit: bool) -> tuple:
@@ -53,6 +62,88 @@ def settled_thrust_range_lbf(engines, states, h_ft, mach, tlimit: bool) -> tuple
         s[:, prop] = states[:, prop]
         limits.append(np.broadcast_to(engines.thrust_lbf(s, h_ft, mach, tlimit), (n, engines.count)))
     return tuple(limits)
+
+
+@kernel("void(float64[:], int64[:], int64, float64[:], float64[:])")
+def pla_forces(fdata, idata, o, thrust, f_arc):
+    """Force and moment about the ARC (6) of thrusts (k) along fixed thrust lines (table 4.2; [TP2835 App. B]
+    r x F), summed over the engines in order as the NumPy model did."""
+    k, g = idata[o + PLA_COUNT], idata[o + PLA_GEOMETRY]
+    axes = g + 3 * k
+    for e in range(k):
+        fx = thrust[e] * fdata[axes + 3 * e]
+        fy = thrust[e] * fdata[axes + 3 * e + 1]
+        fz = thrust[e] * fdata[axes + 3 * e + 2]
+        rx, ry, rz = fdata[g + 3 * e], fdata[g + 3 * e + 1], fdata[g + 3 * e + 2]
+        mx, my, mz = ry * fz - rz * fy, rz * fx - rx * fz, rx * fy - ry * fx
+        if e == 0:
+            f_arc[0], f_arc[1], f_arc[2], f_arc[3], f_arc[4], f_arc[5] = fx, fy, fz, mx, my, mz
+        else:
+            f_arc[0] += fx
+            f_arc[1] += fy
+            f_arc[2] += fz
+            f_arc[3] += mx
+            f_arc[4] += my
+            f_arc[5] += mz
+    if k == 0:
+        for i in range(6):
+            f_arc[i] = 0.0
+
+
+@kernel("void(float64[:], int64[:], int64, float64, float64, boolean, float64[:], int64[:], float64[:, :])")
+def refh_thrust_limits(fdata, idata, o, h_ft, mach, tlimit, limits, counts, seen):
+    """(Tmax, Tmin) (lbf) into ``limits`` (2): the tables over (altitude, Mach) with TLIMIT, else the
+    TLIMIT-off constants (section 4.4)."""
+    if tlimit:
+        stack_lookup(fdata, idata, idata[o + ENG_LIMITS], h_ft, mach, 0.0, limits, counts, seen)
+    else:
+        c = idata[o + ENG_FLOATS]
+        limits[0], limits[1] = fdata[c + ENG_F_OFF_MAX], fdata[c + ENG_F_OFF_MIN]
+
+
+@kernel("void(float64[:], int64[:], int64, float64[:], float64, float64, boolean, float64[:], int64[:], "
+        "float64[:, :])")
+def refh_thrust(fdata, idata, o, states, h_ft, mach, tlimit, thrust, counts, seen):
+    """Installed net thrust of each engine (lbf): T = Tmin + (Tmax - Tmin) (PLAf - PLAmin) / span (chapter 4)."""
+    c = idata[o + ENG_FLOATS]
+    limits = np.empty(2)
+    refh_thrust_limits(fdata, idata, o, h_ft, mach, tlimit, limits, counts, seen)
+    tmax, tmin = limits[0], limits[1]
+    lag, lo, hi = fdata[c + ENG_F_LAG], fdata[c + ENG_F_PLA_MIN], fdata[c + ENG_F_PLA_MAX]
+    span = hi - lo
+    for e in range(idata[o + PLA_COUNT]):
+        plaf = clip(lag * states[2 * e + 1], lo, hi)
+        thrust[e] = tmin + (tmax - tmin) * (plaf - lo) / span
+
+
+@kernel("void(float64[:], int64[:], int64, float64[:], float64[:], float64[:])")
+def refh_rates(fdata, idata, o, states, pla_cmd_deg, state_dot):
+    """d/dt of the filter states (tll, wb per engine) for the commanded PLA (deg), figure 4.1."""
+    c = idata[o + ENG_FLOATS]
+    z, p, a = fdata[c + ENG_F_ZERO], fdata[c + ENG_F_POLE], fdata[c + ENG_F_LAG]
+    lo, hi = fdata[c + ENG_F_PLA_MIN], fdata[c + ENG_F_PLA_MAX]
+    lim = fdata[c + ENG_F_RATE] / a
+    for e in range(idata[o + PLA_COUNT]):
+        tll, wb = states[2 * e], states[2 * e + 1]
+        pla = clip(pla_cmd_deg[e], lo, hi)
+        y = (p / z) * pla + ((z - p) / z) * tll
+        state_dot[2 * e] = -p * tll + p * pla
+        state_dot[2 * e + 1] = clip(-a * wb + y, -lim, lim)
+
+
+@kernel("void(float64[:], int64[:], int64, float64[:], float64[:])")
+def refh_filtered_pla(fdata, idata, o, states, plaf):
+    """Each engine's filtered PLA (deg), PLAf = a wb."""
+    lag = fdata[idata[o + ENG_FLOATS] + ENG_F_LAG]
+    for e in range(idata[o + PLA_COUNT]):
+        plaf[e] = lag * states[2 * e + 1]
+
+
+@kernel("void(float64[:], int64[:], int64, float64[:], float64[:], boolean, float64[:, :], int64[:, :], "
+        "float64[:, :, :])")
+def _thrust_limits_batch(fdata, idata, o, h_ft, mach, tlimit, limits, counts, seen):
+    for a in range(h_ft.size):
+        refh_thrust_limits(fdata, idata, o, h_ft[a], mach[a], tlimit, limits[a], counts[a], seen[a])
 
 
 class PlaEngines(EngineSet):
@@ -84,11 +175,13 @@ class PlaEngines(EngineSet):
     def input_max(self) -> np.ndarray:
         return np.full(len(self.names), self.pla_max_deg)
 
-    def forces_arc(self, thrust_lbf, states=None) -> np.ndarray:
-        """Thrust forces and moments about the ARC, body axes (n, 6) (table 4.2; [TP2835 App. B] r x F)."""
-        f_each = thrust_lbf[..., None] * self.thrust_axes                 # (n, k, 3)
-        m_each = cross(self.positions_arc_ft, f_each)
-        return np.concatenate([f_each.sum(axis=-2), m_each.sum(axis=-2)], axis=-1)
+    def pack_geometry(self, kd: KernelData, n_header: int) -> int:
+        """Reserve a header of ``n_header`` ints starting with the PLA_* entries, store the thrust lines."""
+        o = kd.ints([0] * n_header)
+        kd.set_int(o + PLA_COUNT, len(self.names))
+        kd.set_int(o + PLA_GEOMETRY, kd.floats(np.asarray(self.positions_arc_ft, dtype=float).reshape(-1)))
+        kd.floats(np.asarray(self.thrust_axes, dtype=float).reshape(-1))
+        return o
 
 
 @dataclass
@@ -108,8 +201,22 @@ class Engines(PlaEngines):
     pla_max_deg: float
     source: str = ""
 
+    kernel_kind = ENGINES_REFH
+
     def __post_init__(self):
         self._limits = TableStack([self.thrust_max, self.thrust_min])
+
+    def pack(self, kd: KernelData) -> int:
+        """Write the engines' constants and thrust-limit tables into ``kd``; the header is PLA_*, ENG_*."""
+        o = self.pack_geometry(kd, 4)
+        consts = np.empty(8)
+        consts[[ENG_F_ZERO, ENG_F_POLE, ENG_F_LAG, ENG_F_RATE]] = (self.zero_rad_s, self.pole_rad_s, self.lag_rad_s,
+                                                                   self.rate_limit_deg_s)
+        consts[[ENG_F_PLA_MIN, ENG_F_PLA_MAX, ENG_F_OFF_MAX, ENG_F_OFF_MIN]] = (
+            self.pla_min_deg, self.pla_max_deg, self.tlimit_off_max_lbf, self.tlimit_off_min_lbf)
+        kd.set_int(o + ENG_FLOATS, kd.floats(consts))
+        kd.set_int(o + ENG_LIMITS, kd.table_stack(self._limits))
+        return o
 
     def out_of_range_counts(self) -> dict:
         """Thrust-limit lookups outside the (altitude, Mach) grid since loading (clamped)."""
@@ -132,43 +239,24 @@ class Engines(PlaEngines):
         pla = np.minimum(np.maximum(pla_deg, self.pla_min_deg), self.pla_max_deg)
         return np.stack([pla, pla / self.lag_rad_s], axis=-1).reshape(pla.shape[:-1] + (2 * self.count,))
 
-    def state_derivatives(self, states, pla_cmd_deg) -> np.ndarray:
-        """d/dt of the filter states (n, 2k) for commanded PLA (n, k), figure 4.1."""
-        tll, wb = states[..., 0::2], states[..., 1::2]
-        pla = np.minimum(np.maximum(pla_cmd_deg, self.pla_min_deg), self.pla_max_deg)
-        p, z, a = self.pole_rad_s, self.zero_rad_s, self.lag_rad_s
-        tll_dot = -p * tll + p * pla
-        y = (p / z) * pla + ((z - p) / z) * tll
-        lim = self.rate_limit_deg_s / a
-        wb_dot = np.minimum(np.maximum(-a * wb + y, -lim), lim)
-        out = np.empty_like(states)
-        out[..., 0::2] = tll_dot
-        out[..., 1::2] = wb_dot
-        return out
-
-    def filtered_pla_deg(self, states) -> np.ndarray:
-        return self.lag_rad_s * states[..., 1::2]
-
     def thrust_limits_lbf(self, h_ft, mach, tlimit: bool):
-        """(Tmax, Tmin) per engine (n,), from the tables or the TLIMIT-off constants."""
-        if not tlimit:
-            shape = np.shape(h_ft)
-            return np.full(shape, self.tlimit_off_max_lbf), np.full(shape, self.tlimit_off_min_lbf)
-        limits = self._limits(h_ft, mach)
-        return limits[..., 0], limits[..., 1]
+        """(Tmax, Tmin) per engine, each with the shape of ``h_ft`` and ``mach`` broadcast, from the tables or
+        the TLIMIT-off constants."""
+        kd, offset, fdata, idata, _ = packed(self)
+        h, m = np.broadcast_arrays(np.asarray(h_ft, dtype=float), np.asarray(mach, dtype=float))
+        n = h.size
+        limits = np.empty((n, 2))
+        counts, seen = kd.scratch(n)
+        _thrust_limits_batch(fdata, idata, offset, np.array(h.reshape(-1)), np.array(m.reshape(-1)), bool(tlimit),
+                             limits, counts, seen)
+        kd.absorb(counts, seen)
+        return limits[:, 0].reshape(h.shape)[()], limits[:, 1].reshape(h.shape)[()]
 
     def thrust_range_lbf(self, states, h_ft, mach, tlimit: bool) -> tuple:
         """(Tmax, Tmin) per engine (n, k), lbf: the thrust-limit tables (TLIMIT), the same for every engine."""
         tmax, tmin = self.thrust_limits_lbf(h_ft, mach, tlimit)
         shape = np.shape(h_ft) + (self.count,)
         return np.broadcast_to(np.asarray(tmax)[..., None], shape), np.broadcast_to(np.asarray(tmin)[..., None], shape)
-
-    def thrust_lbf(self, states, h_ft, mach, tlimit: bool) -> np.ndarray:
-        """Installed net thrust of each engine (n, k) (lbf)."""
-        tmax, tmin = self.thrust_limits_lbf(h_ft, mach, tlimit)
-        plaf = np.minimum(np.maximum(self.filtered_pla_deg(states), self.pla_min_deg), self.pla_max_deg)
-        span = self.pla_max_deg - self.pla_min_deg
-        return tmin[..., None] + (tmax - tmin)[..., None] * (plaf - self.pla_min_deg) / span
 
     @classmethod
     def from_file(cls, path, arc_bs_bl_wl_in) -> "Engines":

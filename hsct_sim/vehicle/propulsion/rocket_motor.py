@@ -29,14 +29,81 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ...core.atmosphere import atmosphere
+from ...core.atmosphere import check_altitude, atmosphere_point
+from ...core.compiled import kernel
 from ...core.config_io import check_keys, number, require
-from ...core.frames import cross
+from ...core.kernel_data import KernelData
 from ...core.tables import DataFileError
-from .engine_set import EngineSet
+from .engine_set import ENGINES_ROCKET, EngineSet, clip
 from .refh_engines import settled_thrust_range_lbf
 
 TAU, M_PROP, G1, G2 = range(4)   # engine-state indices
+
+# Header in idata from the pack offset o: 1 if the nozzle gimbals (states and inputs G1, G2), the offset in
+# fdata of the RK_F_* constants (the last three: nozzle exit from the ARC, body axes, ft).
+RK_GIMBALLED, RK_FLOATS = 0, 1
+(RK_F_REF_THRUST, RK_F_REF_PRESSURE, RK_F_EXIT_AREA, RK_F_ISP, RK_F_LAG, RK_F_TAU_MIN, RK_F_TAU_MAX, RK_F_GIMBAL,
+ RK_F_NOZZLE) = range(9)
+_DEG = np.pi / 180.0             # np.radians' factor
+
+
+@kernel("float64(float64[:], int64[:], int64, float64[:])")
+def rocket_reference_thrust(fdata, idata, o, states):
+    """F_pref = tau/100 F_ref (lbf) while propellant remains, else zero."""
+    c = idata[o + RK_FLOATS]
+    if states[M_PROP] > 0.0:
+        tau = clip(states[TAU], fdata[c + RK_F_TAU_MIN], fdata[c + RK_F_TAU_MAX])
+        return tau / 100.0 * fdata[c + RK_F_REF_THRUST]
+    return 0.0
+
+
+@kernel("void(float64[:], int64[:], int64, float64[:], float64, float64[:])")
+def rocket_thrust(fdata, idata, o, states, h_ft, thrust):
+    """Thrust magnitude (lbf), eq. [RK 4]: F_pref + (p_ref - p_a) A_e at the ambient pressure of ``h_ft``;
+    zero with the motor off or burnt out."""
+    c = idata[o + RK_FLOATS]
+    f_pref = rocket_reference_thrust(fdata, idata, o, states)
+    if f_pref > 0.0:
+        air = np.empty(7)
+        atmosphere_point(h_ft, air)
+        thrust[0] = f_pref + (fdata[c + RK_F_REF_PRESSURE] - air[1]) * fdata[c + RK_F_EXIT_AREA]
+    else:
+        thrust[0] = 0.0
+
+
+@kernel("void(float64[:], int64[:], int64, float64[:], float64[:], float64[:])")
+def rocket_rates(fdata, idata, o, states, inputs, state_dot):
+    """The command lags toward the limited commands, and the burn dm/dt = -F_pref / I_sp, eq. [RK 10]."""
+    c = idata[o + RK_FLOATS]
+    lag = fdata[c + RK_F_LAG]
+    state_dot[TAU] = (clip(inputs[0], fdata[c + RK_F_TAU_MIN], fdata[c + RK_F_TAU_MAX]) - states[TAU]) / lag
+    state_dot[M_PROP] = -rocket_reference_thrust(fdata, idata, o, states) / fdata[c + RK_F_ISP]
+    if idata[o + RK_GIMBALLED]:
+        g = fdata[c + RK_F_GIMBAL]
+        state_dot[G1] = (clip(inputs[1], -g, g) - states[G1]) / lag
+        state_dot[G2] = (clip(inputs[2], -g, g) - states[G2]) / lag
+
+
+@kernel("void(float64[:], int64[:], int64, float64[:], float64[:], float64[:])")
+def rocket_forces(fdata, idata, o, thrust, states, f_arc):
+    """Thrust force along [cos g2 cos g1, cos g2 sin g1, -sin g2], eq. [RK 3], and its moment r x F about the
+    ARC (the L_p, M_p, N_p of [RK 11]), body axes."""
+    if idata[o + RK_GIMBALLED]:
+        g1, g2 = states[G1] * _DEG, states[G2] * _DEG
+        ax, ay, az = np.cos(g2) * np.cos(g1), np.cos(g2) * np.sin(g1), -np.sin(g2)
+    else:
+        ax, ay, az = 1.0, 0.0, -0.0      # the fixed nozzle: cos 0, sin 0 of the formula above
+    n = idata[o + RK_FLOATS] + RK_F_NOZZLE
+    rx, ry, rz = fdata[n], fdata[n + 1], fdata[n + 2]
+    fx, fy, fz = thrust[0] * ax, thrust[0] * ay, thrust[0] * az
+    f_arc[0], f_arc[1], f_arc[2] = fx, fy, fz
+    f_arc[3], f_arc[4], f_arc[5] = ry * fz - rz * fy, rz * fx - rx * fz, rx * fy - ry * fx
+
+
+@kernel("void(float64[:], int64[:], int64, float64[:], float64[:])")
+def rocket_filtered_pla(fdata, idata, o, states, plaf):
+    """The delivered thrust command tau (%), the motor's analogue of a filtered power lever."""
+    plaf[0] = states[TAU]
 
 
 @dataclass
@@ -53,6 +120,8 @@ class RocketMotor(EngineSet):
     gimbal_limit_deg: float = 0.0
     source: str = ""
     names: tuple = ("motor",)
+
+    kernel_kind = ENGINES_ROCKET
 
     @property
     def count(self) -> int:
@@ -83,39 +152,26 @@ class RocketMotor(EngineSet):
         self.input_min = np.array([self.tau_min_pct] + [-self.gimbal_limit_deg] * (2 if self.gimballed else 0))
         self.input_max = np.array([self.tau_max_pct] + [self.gimbal_limit_deg] * (2 if self.gimballed else 0))
 
+    def pack(self, kd: KernelData) -> int:
+        """Write the RK_F_* constants into ``kd``; the header is RK_GIMBALLED, RK_FLOATS."""
+        o = kd.ints([int(self.gimballed), 0])
+        kd.set_int(o + RK_FLOATS, kd.floats(np.concatenate([
+            [self.reference_thrust_lbf, self.reference_pressure_psf, self.exit_area_ft2, self.isp_fps, self.lag_s,
+             self.tau_min_pct, self.tau_max_pct, self.gimbal_limit_deg], np.asarray(self.nozzle_arc_ft, dtype=float)])))
+        return o
+
     @property
     def propellant_states(self) -> tuple:
         return (M_PROP,)
 
-    def _limit(self, cmd):
-        return np.minimum(np.maximum(cmd, self.input_min), self.input_max)
-
     def steady_states(self, inputs) -> np.ndarray:
         """States in equilibrium at the commands (n, m) -> (n, k); the propellant is set by the caller."""
-        cmd = self._limit(np.atleast_2d(np.asarray(inputs, dtype=float)))
+        cmd = np.minimum(np.maximum(np.atleast_2d(np.asarray(inputs, dtype=float)), self.input_min), self.input_max)
         x = np.zeros(cmd.shape[:-1] + (len(self.state_names),))
         x[..., TAU] = cmd[..., 0]
         if self.gimballed:
             x[..., G1:] = cmd[..., 1:]
         return x
-
-    def _reference_thrust(self, states):
-        """F_pref (lbf) while propellant remains, else zero."""
-        tau = np.minimum(np.maximum(states[..., TAU], self.tau_min_pct), self.tau_max_pct)
-        return np.where(states[..., M_PROP] > 0.0, tau / 100.0 * self.reference_thrust_lbf, 0.0)
-
-    def state_derivatives(self, states, inputs) -> np.ndarray:
-        cmd = self._limit(inputs)
-        xdot = np.zeros_like(states)
-        xdot[..., TAU] = (cmd[..., 0] - states[..., TAU]) / self.lag_s
-        xdot[..., M_PROP] = -self._reference_thrust(states) / self.isp_fps            # [RK 10]
-        if self.gimballed:
-            xdot[..., G1:] = (cmd[..., 1:] - states[..., G1:]) / self.lag_s
-        return xdot
-
-    def filtered_pla_deg(self, states) -> np.ndarray:
-        """The delivered thrust command tau (%), the motor's analogue of a filtered power lever."""
-        return states[..., TAU:TAU + 1]
 
     def thrust_range_lbf(self, states, h_ft, mach, tlimit: bool = True) -> tuple:
         """(thrust_max, thrust_min) (n, 1), lbf: eq. [RK 4] at the command limits while it burns (see
@@ -123,22 +179,14 @@ class RocketMotor(EngineSet):
         return settled_thrust_range_lbf(self, states, h_ft, mach, tlimit)
 
     def thrust_lbf(self, states, h_ft, mach, tlimit: bool = True) -> np.ndarray:
-        """Thrust magnitude (n, 1) (lbf), eq. [RK 4]; zero with the motor off or burnt out."""
-        f_pref = self._reference_thrust(states)
-        p_a = atmosphere(h_ft).pressure_psf
-        burning = f_pref > 0.0
-        return np.where(burning, f_pref + (self.reference_pressure_psf - p_a) * self.exit_area_ft2, 0.0)[..., None]
-
-    def thrust_axis(self, states) -> np.ndarray:
-        """Unit thrust direction in body axes (n, 3), eq. [RK 3]."""
-        g1 = np.radians(states[..., G1]) if self.gimballed else np.zeros(states.shape[:-1])
-        g2 = np.radians(states[..., G2]) if self.gimballed else np.zeros(states.shape[:-1])
-        return np.stack([np.cos(g2) * np.cos(g1), np.cos(g2) * np.sin(g1), -np.sin(g2)], axis=-1)
+        """Thrust magnitude (n, 1) (lbf), eq. [RK 4] (:func:`rocket_thrust`); ValueError for an altitude outside
+        the standard atmosphere's range."""
+        check_altitude(np.asarray(h_ft, dtype=float))
+        return super().thrust_lbf(states, h_ft, mach, tlimit)
 
     def forces_arc(self, thrust_lbf, states) -> np.ndarray:
-        """Thrust force [RK 3] and its moment r x F about the ARC (the L_p, M_p, N_p of [RK 11]), body axes (n, 6)."""
-        f = thrust_lbf[..., 0:1] * self.thrust_axis(states)
-        return np.concatenate([f, cross(self.nozzle_arc_ft, f)], axis=-1)
+        """Thrust force [RK 3] and its moment about the ARC (n, 6), body axes (:func:`rocket_forces`)."""
+        return super().forces_arc(thrust_lbf, states)
 
     @classmethod
     def from_dict(cls, data: dict, arc_bs_bl_wl_in, src: str) -> "RocketMotor":

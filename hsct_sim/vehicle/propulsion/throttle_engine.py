@@ -27,9 +27,42 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ...core.compiled import kernel
 from ...core.config_io import check_keys, number, require
+from ...core.kernel_data import KernelData
 from ...core.tables import DataFileError
-from .refh_engines import PlaEngines
+from .engine_set import ENGINES_THROTTLE, clip
+from .refh_engines import PLA_COUNT, PlaEngines
+
+# Header in idata after the PLA_* entries (thrust lines) of refh_engines: offset in fdata of THR_F_* constants,
+# which end with the thrust per percent throttle of each engine (k).
+THR_FLOATS = 2
+THR_F_LAG, THR_F_MIN, THR_F_MAX, THR_F_GAINS = range(4)
+
+
+@kernel("void(float64[:], int64[:], int64, float64[:], float64[:])")
+def throttle_thrust(fdata, idata, o, states, thrust):
+    """Thrust of each engine (lbf): IFENGN's THRUST(I) = 24000 THR, of the delivered throttle (%) limited."""
+    c = idata[o + THR_FLOATS]
+    lo, hi = fdata[c + THR_F_MIN], fdata[c + THR_F_MAX]
+    for e in range(idata[o + PLA_COUNT]):
+        thrust[e] = clip(states[e], lo, hi) * fdata[c + THR_F_GAINS + e]
+
+
+@kernel("void(float64[:], int64[:], int64, float64[:], float64[:], float64[:])")
+def throttle_rates(fdata, idata, o, states, throttle_cmd_pct, state_dot):
+    """The delivered throttle's first-order lag toward the limited command (%/s)."""
+    c = idata[o + THR_FLOATS]
+    lag, lo, hi = fdata[c + THR_F_LAG], fdata[c + THR_F_MIN], fdata[c + THR_F_MAX]
+    for e in range(idata[o + PLA_COUNT]):
+        state_dot[e] = (clip(throttle_cmd_pct[e], lo, hi) - states[e]) / lag
+
+
+@kernel("void(float64[:], int64[:], int64, float64[:], float64[:])")
+def throttle_filtered_pla(fdata, idata, o, states, plaf):
+    """The delivered throttle (%) of each engine, its 'filtered power lever'."""
+    for e in range(idata[o + PLA_COUNT]):
+        plaf[e] = states[e]
 
 
 @dataclass
@@ -43,6 +76,15 @@ class ThrottleEngines(PlaEngines):
     pla_max_deg: float = 100.0
     source: str = ""
 
+    kernel_kind = ENGINES_THROTTLE
+
+    def pack(self, kd: KernelData) -> int:
+        """Write the thrust lines and THR_F_* constants into ``kd``; the header is PLA_*, THR_FLOATS."""
+        o = self.pack_geometry(kd, 3)
+        gains = np.broadcast_to(np.asarray(self.thrust_per_percent_lbf, dtype=float), (self.count,))
+        kd.set_int(o + THR_FLOATS, kd.floats(np.concatenate([[self.lag_s, self.pla_min_deg, self.pla_max_deg], gains])))
+        return o
+
     @property
     def count(self) -> int:
         return len(self.names)
@@ -55,22 +97,9 @@ class ThrottleEngines(PlaEngines):
     def state_units(self) -> tuple:
         return ("%",) * self.count
 
-    def _limit(self, pla):
-        return np.minimum(np.maximum(pla, self.pla_min_deg), self.pla_max_deg)
-
     def steady_states(self, pla_deg) -> np.ndarray:
         """Engine states in equilibrium at the throttle command (n, k) -> (n, k)."""
-        return self._limit(np.asarray(pla_deg, dtype=float))
-
-    def state_derivatives(self, states, pla_cmd_deg) -> np.ndarray:
-        return (self._limit(pla_cmd_deg) - states) / self.lag_s
-
-    def filtered_pla_deg(self, states) -> np.ndarray:
-        return np.asarray(states)
-
-    def thrust_lbf(self, states, h_ft, mach, tlimit: bool = True) -> np.ndarray:
-        """Thrust of each engine (n, k) (lbf): IFENGN's THRUST(I) = 24000 THR."""
-        return self._limit(np.asarray(states)) * self.thrust_per_percent_lbf
+        return np.minimum(np.maximum(np.asarray(pla_deg, dtype=float), self.pla_min_deg), self.pla_max_deg)
 
     @classmethod
     def from_dict(cls, data: dict, arc_bs_bl_wl_in, src: str) -> "ThrottleEngines":
