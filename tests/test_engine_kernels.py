@@ -97,6 +97,17 @@ def test_refh_thrust_lies_between_its_limits_and_rates_are_limited():
     assert np.max(np.abs(plaf_rate)) == pytest.approx(engines.rate_limit_deg_s, rel=1e-12)
 
 
+def test_one_engine_is_any_engine_of_the_set():
+    """A set of one engine (its thrust array too short to hold the two limits) gives the thrust of each engine."""
+    four = ENGINES["refh"]
+    x, _, h, mach = _random(four, 8)
+    t4 = four.thrust_lbf(x, h, mach, True)
+    for e in range(four.count):
+        one = dataclasses.replace(four, names=four.names[e:e + 1], positions_arc_ft=four.positions_arc_ft[e:e + 1],
+                                  thrust_axes=four.thrust_axes[e:e + 1])
+        np.testing.assert_array_equal(one.thrust_lbf(x[:, 2 * e:2 * e + 2], h, mach, True)[:, 0], t4[:, e])
+
+
 def test_refh_thrust_limit_lookups_outside_the_grid_are_counted():
     engines = ENGINES["refh"]
     x = engines.steady_states(np.full((3, 4), 60.0))

@@ -106,9 +106,13 @@ def refh_thrust_limits(fdata, idata, o, h_ft, mach, tlimit, limits, counts, seen
 def refh_thrust(fdata, idata, o, states, h_ft, mach, tlimit, thrust, counts, seen):
     """Installed net thrust of each engine (lbf): T = Tmin + (Tmax - Tmin) (PLAf - PLAmin) / span (chapter 4)."""
     c = idata[o + ENG_FLOATS]
-    limits = np.empty(2)
-    refh_thrust_limits(fdata, idata, o, h_ft, mach, tlimit, limits, counts, seen)
-    tmax, tmin = limits[0], limits[1]
+    if thrust.size >= 2:    # the thrust array takes the limits until it is overwritten: no allocation per call
+        refh_thrust_limits(fdata, idata, o, h_ft, mach, tlimit, thrust, counts, seen)
+        tmax, tmin = thrust[0], thrust[1]
+    else:
+        limits = np.empty(2)
+        refh_thrust_limits(fdata, idata, o, h_ft, mach, tlimit, limits, counts, seen)
+        tmax, tmin = limits[0], limits[1]
     lag, lo, hi = fdata[c + ENG_F_LAG], fdata[c + ENG_F_PLA_MIN], fdata[c + ENG_F_PLA_MAX]
     span = hi - lo
     for e in range(idata[o + PLA_COUNT]):
