@@ -5,7 +5,10 @@ Each engine set writes its data once into a
 (``kernel_kind``); :func:`engines_evaluate` is what the compiled model
 evaluation calls for one aircraft, and the engine sets' Python methods
 (``thrust_lbf``, ``state_derivatives``, ``forces_arc``, ``filtered_pla_deg``)
-run the same kernels through :func:`run_part`.
+run the same kernels through :func:`run_part`.  Each kind's kernels and the
+layout of the data its ``pack`` writes (the ``*_FLOATS``/``*_F_*`` constants)
+are in this module, one section per kind, below the engine sets' modules in
+the import order so that their methods can run them.
 
 :func:`engines_evaluate` is the four parts in turn, each also a kernel of its
 own: :func:`engines_thrust`, :func:`engines_forces` (of given thrusts, so a
@@ -18,25 +21,225 @@ import math
 
 import numpy as np
 
+from ...core.atmosphere import atmosphere_point
 from ...core.compiled import kernel
-from .engine_set import (
-    ENGINES_NONE,
-    ENGINES_REFH,
-    ENGINES_ROCKET,
-    ENGINES_THROTTLE,
-    PART_EVALUATE,
-    PART_FILTERED_PLA,
-    PART_FORCES,
-    PART_RATES,
-    PART_THRUST,
-    packed,
-)
-from .refh_engines import pla_forces, refh_filtered_pla, refh_rates, refh_thrust
-from .rocket_motor import rocket_filtered_pla, rocket_forces, rocket_rates, rocket_thrust
-from .throttle_engine import throttle_filtered_pla, throttle_rates, throttle_thrust
+from ...core.kernel_data import KernelData, stack_lookup
 
 __all__ = ["ENGINES_NONE", "ENGINES_REFH", "ENGINES_THROTTLE", "ENGINES_ROCKET", "engines_evaluate",
            "engines_thrust", "engines_forces", "engines_rates", "engines_filtered_pla", "packed", "run_part"]
+
+# The engine kinds the compiled model dispatches on (``kernel_kind`` of each engine set).
+ENGINES_NONE, ENGINES_REFH, ENGINES_THROTTLE, ENGINES_ROCKET = -1, 0, 1, 2
+# What one call of the batch kernel computes (run_part): everything, or one part.
+PART_EVALUATE, PART_THRUST, PART_FORCES, PART_RATES, PART_FILTERED_PLA = range(5)
+
+
+@kernel("float64(float64, float64, float64)")
+def clip(x, lo, hi):
+    """``np.minimum(np.maximum(x, lo), hi)`` of one value (NaN stays NaN)."""
+    y = lo if x < lo else x
+    return hi if y > hi else y
+
+
+# Engines with fixed thrust lines (refh_engines.PlaEngines).
+# Header of a PLA engine set in idata from its pack offset o (the thrust lines, shared by every PlaEngines):
+# engine count k, then the offset in fdata of the positions (k, 3; ft from the ARC) followed by the unit
+# thrust axes (k, 3), body axes.  Each engine set puts its own entries after these.
+PLA_COUNT, PLA_GEOMETRY = 0, 1
+# The Reference H engines (refh_engines.Engines) after those: offset in fdata of the ENG_F_* constants,
+# descriptor of the thrust-limit table stack (Tmax, Tmin over altitude ft, Mach).
+ENG_FLOATS, ENG_LIMITS = 2, 3
+ENG_F_ZERO, ENG_F_POLE, ENG_F_LAG, ENG_F_RATE, ENG_F_PLA_MIN, ENG_F_PLA_MAX, ENG_F_OFF_MAX, ENG_F_OFF_MIN = range(8)
+
+
+@kernel("void(float64[:], int64[:], int64, float64[:], float64[:])")
+def pla_forces(fdata, idata, o, thrust, f_arc):
+    """Force and moment about the ARC (6) of thrusts (k) along fixed thrust lines (table 4.2; [TP2835 App. B]
+    r x F), summed over the engines in order as the NumPy model did."""
+    k, g = idata[o + PLA_COUNT], idata[o + PLA_GEOMETRY]
+    axes = g + 3 * k
+    for e in range(k):
+        fx = thrust[e] * fdata[axes + 3 * e]
+        fy = thrust[e] * fdata[axes + 3 * e + 1]
+        fz = thrust[e] * fdata[axes + 3 * e + 2]
+        rx, ry, rz = fdata[g + 3 * e], fdata[g + 3 * e + 1], fdata[g + 3 * e + 2]
+        mx, my, mz = ry * fz - rz * fy, rz * fx - rx * fz, rx * fy - ry * fx
+        if e == 0:
+            f_arc[0], f_arc[1], f_arc[2], f_arc[3], f_arc[4], f_arc[5] = fx, fy, fz, mx, my, mz
+        else:
+            f_arc[0] += fx
+            f_arc[1] += fy
+            f_arc[2] += fz
+            f_arc[3] += mx
+            f_arc[4] += my
+            f_arc[5] += mz
+    if k == 0:
+        for i in range(6):
+            f_arc[i] = 0.0
+
+
+@kernel("void(float64[:], int64[:], int64, float64, float64, boolean, float64[:], int64[:], float64[:, :])")
+def refh_thrust_limits(fdata, idata, o, h_ft, mach, tlimit, limits, counts, seen):
+    """(Tmax, Tmin) (lbf) into ``limits`` (2): the tables over (altitude, Mach) with TLIMIT, else the
+    TLIMIT-off constants (section 4.4)."""
+    if tlimit:
+        stack_lookup(fdata, idata, idata[o + ENG_LIMITS], h_ft, mach, 0.0, limits, counts, seen)
+    else:
+        c = idata[o + ENG_FLOATS]
+        limits[0], limits[1] = fdata[c + ENG_F_OFF_MAX], fdata[c + ENG_F_OFF_MIN]
+
+
+@kernel("void(float64[:], int64[:], int64, float64[:], float64, float64, boolean, float64[:], int64[:], "
+        "float64[:, :])")
+def refh_thrust(fdata, idata, o, states, h_ft, mach, tlimit, thrust, counts, seen):
+    """Installed net thrust of each engine (lbf): T = Tmin + (Tmax - Tmin) (PLAf - PLAmin) / span (chapter 4)."""
+    c = idata[o + ENG_FLOATS]
+    if thrust.size >= 2:    # the thrust array takes the limits until it is overwritten: no allocation per call
+        refh_thrust_limits(fdata, idata, o, h_ft, mach, tlimit, thrust, counts, seen)
+        tmax, tmin = thrust[0], thrust[1]
+    else:
+        limits = np.empty(2)
+        refh_thrust_limits(fdata, idata, o, h_ft, mach, tlimit, limits, counts, seen)
+        tmax, tmin = limits[0], limits[1]
+    lag, lo, hi = fdata[c + ENG_F_LAG], fdata[c + ENG_F_PLA_MIN], fdata[c + ENG_F_PLA_MAX]
+    span = hi - lo
+    for e in range(idata[o + PLA_COUNT]):
+        plaf = clip(lag * states[2 * e + 1], lo, hi)
+        thrust[e] = tmin + (tmax - tmin) * (plaf - lo) / span
+
+
+@kernel("void(float64[:], int64[:], int64, float64[:], float64[:], float64[:])")
+def refh_rates(fdata, idata, o, states, pla_cmd_deg, state_dot):
+    """d/dt of the filter states (tll, wb per engine) for the commanded PLA (deg), figure 4.1."""
+    c = idata[o + ENG_FLOATS]
+    z, p, a = fdata[c + ENG_F_ZERO], fdata[c + ENG_F_POLE], fdata[c + ENG_F_LAG]
+    lo, hi = fdata[c + ENG_F_PLA_MIN], fdata[c + ENG_F_PLA_MAX]
+    lim = fdata[c + ENG_F_RATE] / a
+    for e in range(idata[o + PLA_COUNT]):
+        tll, wb = states[2 * e], states[2 * e + 1]
+        pla = clip(pla_cmd_deg[e], lo, hi)
+        y = (p / z) * pla + ((z - p) / z) * tll
+        state_dot[2 * e] = -p * tll + p * pla
+        state_dot[2 * e + 1] = clip(-a * wb + y, -lim, lim)
+
+
+@kernel("void(float64[:], int64[:], int64, float64[:], float64[:])")
+def refh_filtered_pla(fdata, idata, o, states, plaf):
+    """Each engine's filtered PLA (deg), PLAf = a wb."""
+    lag = fdata[idata[o + ENG_FLOATS] + ENG_F_LAG]
+    for e in range(idata[o + PLA_COUNT]):
+        plaf[e] = lag * states[2 * e + 1]
+
+
+@kernel("void(float64[:], int64[:], int64, float64[:], float64[:], boolean, float64[:, :], int64[:, :], "
+        "float64[:, :, :])")
+def refh_thrust_limits_batch(fdata, idata, o, h_ft, mach, tlimit, limits, counts, seen):
+    """:func:`refh_thrust_limits` of each aircraft, a row of ``limits`` (n, 2) each."""
+    for a in range(h_ft.size):
+        refh_thrust_limits(fdata, idata, o, h_ft[a], mach[a], tlimit, limits[a], counts[a], seen[a])
+
+
+# The throttle engines (throttle_engine.ThrottleEngines).
+# Header in idata after the PLA_* entries (thrust lines): the offset in fdata of the THR_F_* constants,
+# which end with the thrust per percent throttle of each engine (k).
+THR_FLOATS = 2
+THR_F_LAG, THR_F_MIN, THR_F_MAX, THR_F_GAINS = range(4)
+
+
+@kernel("void(float64[:], int64[:], int64, float64[:], float64[:])")
+def throttle_thrust(fdata, idata, o, states, thrust):
+    """Thrust of each engine (lbf): IFENGN's THRUST(I) = 24000 THR, of the delivered throttle (%) limited."""
+    c = idata[o + THR_FLOATS]
+    lo, hi = fdata[c + THR_F_MIN], fdata[c + THR_F_MAX]
+    for e in range(idata[o + PLA_COUNT]):
+        thrust[e] = clip(states[e], lo, hi) * fdata[c + THR_F_GAINS + e]
+
+
+@kernel("void(float64[:], int64[:], int64, float64[:], float64[:], float64[:])")
+def throttle_rates(fdata, idata, o, states, throttle_cmd_pct, state_dot):
+    """The delivered throttle's first-order lag toward the limited command (%/s)."""
+    c = idata[o + THR_FLOATS]
+    lag, lo, hi = fdata[c + THR_F_LAG], fdata[c + THR_F_MIN], fdata[c + THR_F_MAX]
+    for e in range(idata[o + PLA_COUNT]):
+        state_dot[e] = (clip(throttle_cmd_pct[e], lo, hi) - states[e]) / lag
+
+
+@kernel("void(float64[:], int64[:], int64, float64[:], float64[:])")
+def throttle_filtered_pla(fdata, idata, o, states, plaf):
+    """The delivered throttle (%) of each engine, its 'filtered power lever'."""
+    for e in range(idata[o + PLA_COUNT]):
+        plaf[e] = states[e]
+
+
+# The rocket motor (rocket_motor.RocketMotor): its engine-state indices,
+TAU, M_PROP, G1, G2 = range(4)
+
+# its header in idata from the pack offset o: 1 if the nozzle gimbals (states and inputs G1, G2), the offset in
+# fdata of the RK_F_* constants (the last three: nozzle exit from the ARC, body axes, ft).
+RK_GIMBALLED, RK_FLOATS = 0, 1
+(RK_F_REF_THRUST, RK_F_REF_PRESSURE, RK_F_EXIT_AREA, RK_F_ISP, RK_F_LAG, RK_F_TAU_MIN, RK_F_TAU_MAX, RK_F_GIMBAL,
+ RK_F_NOZZLE) = range(9)
+_DEG = np.pi / 180.0             # np.radians' factor
+
+
+@kernel("float64(float64[:], int64[:], int64, float64[:])")
+def rocket_reference_thrust(fdata, idata, o, states):
+    """F_pref = tau/100 F_ref (lbf) while propellant remains, else zero."""
+    c = idata[o + RK_FLOATS]
+    if states[M_PROP] > 0.0:
+        tau = clip(states[TAU], fdata[c + RK_F_TAU_MIN], fdata[c + RK_F_TAU_MAX])
+        return tau / 100.0 * fdata[c + RK_F_REF_THRUST]
+    return 0.0
+
+
+@kernel("void(float64[:], int64[:], int64, float64[:], float64, float64[:])")
+def rocket_thrust(fdata, idata, o, states, h_ft, thrust):
+    """Thrust magnitude (lbf), eq. [RK 4]: F_pref + (p_ref - p_a) A_e at the ambient pressure of ``h_ft``;
+    zero with the motor off or burnt out."""
+    c = idata[o + RK_FLOATS]
+    f_pref = rocket_reference_thrust(fdata, idata, o, states)
+    if f_pref > 0.0:
+        air = np.empty(7)
+        atmosphere_point(h_ft, air)
+        thrust[0] = f_pref + (fdata[c + RK_F_REF_PRESSURE] - air[1]) * fdata[c + RK_F_EXIT_AREA]
+    else:
+        thrust[0] = 0.0
+
+
+@kernel("void(float64[:], int64[:], int64, float64[:], float64[:], float64[:])")
+def rocket_rates(fdata, idata, o, states, inputs, state_dot):
+    """The command lags toward the limited commands, and the burn dm/dt = -F_pref / I_sp, eq. [RK 10]."""
+    c = idata[o + RK_FLOATS]
+    lag = fdata[c + RK_F_LAG]
+    state_dot[TAU] = (clip(inputs[0], fdata[c + RK_F_TAU_MIN], fdata[c + RK_F_TAU_MAX]) - states[TAU]) / lag
+    state_dot[M_PROP] = -rocket_reference_thrust(fdata, idata, o, states) / fdata[c + RK_F_ISP]
+    if idata[o + RK_GIMBALLED]:
+        g = fdata[c + RK_F_GIMBAL]
+        state_dot[G1] = (clip(inputs[1], -g, g) - states[G1]) / lag
+        state_dot[G2] = (clip(inputs[2], -g, g) - states[G2]) / lag
+
+
+@kernel("void(float64[:], int64[:], int64, float64[:], float64[:], float64[:])")
+def rocket_forces(fdata, idata, o, thrust, states, f_arc):
+    """Thrust force along [cos g2 cos g1, cos g2 sin g1, -sin g2], eq. [RK 3], and its moment r x F about the
+    ARC (the L_p, M_p, N_p of [RK 11]), body axes."""
+    if idata[o + RK_GIMBALLED]:
+        g1, g2 = states[G1] * _DEG, states[G2] * _DEG
+        ax, ay, az = np.cos(g2) * np.cos(g1), np.cos(g2) * np.sin(g1), -np.sin(g2)
+    else:
+        ax, ay, az = 1.0, 0.0, -0.0      # the fixed nozzle: cos 0, sin 0 of the formula above
+    n = idata[o + RK_FLOATS] + RK_F_NOZZLE
+    rx, ry, rz = fdata[n], fdata[n + 1], fdata[n + 2]
+    fx, fy, fz = thrust[0] * ax, thrust[0] * ay, thrust[0] * az
+    f_arc[0], f_arc[1], f_arc[2] = fx, fy, fz
+    f_arc[3], f_arc[4], f_arc[5] = ry * fz - rz * fy, rz * fx - rx * fz, rx * fy - ry * fx
+
+
+@kernel("void(float64[:], int64[:], int64, float64[:], float64[:])")
+def rocket_filtered_pla(fdata, idata, o, states, plaf):
+    """The delivered thrust command tau (%), the motor's analogue of a filtered power lever."""
+    plaf[0] = states[TAU]
+
 
 @kernel("void(int64, float64[:], int64[:], int64, float64[:], float64, float64, boolean, float64[:], int64[:], "
         "float64[:, :])")
@@ -117,6 +320,18 @@ def engines_batch(kind, part, fdata, idata, o, states, inputs, h_ft, mach, tlimi
 
 _NO_AIR = np.zeros(1)
 _NO_COUNTS = (np.zeros((1, 1), dtype=np.int64), np.zeros((1, 1, 2)))
+
+
+def packed(engines):
+    """``(KernelData, offset, fdata, idata, (count, n_states, n_inputs))`` of an engine set alone, built once and
+    kept on it."""
+    pack = getattr(engines, "_kernel_pack", None)
+    if pack is None:
+        kd = KernelData()
+        offset = engines.pack(kd)
+        sizes = (engines.count, len(engines.state_names), len(engines.input_names))
+        pack = engines._kernel_pack = (kd, offset) + kd.finish() + (sizes,)
+    return pack
 
 
 def _rows(value, shape, n, width):

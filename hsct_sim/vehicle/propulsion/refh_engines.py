@@ -29,21 +29,30 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ...core.compiled import kernel
 from ...core.config_io import check_keys, load_yaml, number, require
-from ...core.kernel_data import KernelData, stack_lookup
+from ...core.kernel_data import KernelData
 from ...core.tables import DataFileError, Table, TableStack
-from .engine_set import ENGINES_REFH, EngineSet, clip, packed
+from .engine_set import EngineSet
+from .kernels import (
+    ENG_F_LAG,
+    ENG_F_OFF_MAX,
+    ENG_F_OFF_MIN,
+    ENG_F_PLA_MAX,
+    ENG_F_PLA_MIN,
+    ENG_F_POLE,
+    ENG_F_RATE,
+    ENG_F_ZERO,
+    ENG_FLOATS,
+    ENG_LIMITS,
+    ENGINES_REFH,
+    PLA_COUNT,
+    PLA_GEOMETRY,
+    packed,
+    refh_thrust_limits_batch,
+)
 
 _ENGINE_KEYS = {"name", "bs_in", "bl_in", "wl_in", "incidence_deg", "toe_deg"}
 
-# Header of a PLA engine set in idata from its pack offset o (the thrust lines, shared by every PlaEngines):
-# engine count k, then the offset in fdata of the positions (k, 3; ft from the ARC) followed by the unit
-# thrust axes (k, 3), body axes.  Each engine set puts its own entries after these.
-PLA_COUNT, PLA_GEOMETRY = 0, 1
-# Engines (this module) after those: offset in fdata of the ENG_F_* constants, thrust-limit stack descriptor.
-ENG_FLOATS, ENG_LIMITS = 2, 3
-ENG_F_ZERO, ENG_F_POLE, ENG_F_LAG, ENG_F_RATE, ENG_F_PLA_MIN, ENG_F_PLA_MAX, ENG_F_OFF_MAX, ENG_F_OFF_MIN = range(8)
 
 
 def settled_thrust_range_lbf(engines, states, h_ft, mach, tlimit: bool) -> tuple:
@@ -62,92 +71,6 @@ def settled_thrust_range_lbf(engines, states, h_ft, mach, tlimit: bool) -> tuple
         s[:, prop] = states[:, prop]
         limits.append(np.broadcast_to(engines.thrust_lbf(s, h_ft, mach, tlimit), (n, engines.count)))
     return tuple(limits)
-
-
-@kernel("void(float64[:], int64[:], int64, float64[:], float64[:])")
-def pla_forces(fdata, idata, o, thrust, f_arc):
-    """Force and moment about the ARC (6) of thrusts (k) along fixed thrust lines (table 4.2; [TP2835 App. B]
-    r x F), summed over the engines in order as the NumPy model did."""
-    k, g = idata[o + PLA_COUNT], idata[o + PLA_GEOMETRY]
-    axes = g + 3 * k
-    for e in range(k):
-        fx = thrust[e] * fdata[axes + 3 * e]
-        fy = thrust[e] * fdata[axes + 3 * e + 1]
-        fz = thrust[e] * fdata[axes + 3 * e + 2]
-        rx, ry, rz = fdata[g + 3 * e], fdata[g + 3 * e + 1], fdata[g + 3 * e + 2]
-        mx, my, mz = ry * fz - rz * fy, rz * fx - rx * fz, rx * fy - ry * fx
-        if e == 0:
-            f_arc[0], f_arc[1], f_arc[2], f_arc[3], f_arc[4], f_arc[5] = fx, fy, fz, mx, my, mz
-        else:
-            f_arc[0] += fx
-            f_arc[1] += fy
-            f_arc[2] += fz
-            f_arc[3] += mx
-            f_arc[4] += my
-            f_arc[5] += mz
-    if k == 0:
-        for i in range(6):
-            f_arc[i] = 0.0
-
-
-@kernel("void(float64[:], int64[:], int64, float64, float64, boolean, float64[:], int64[:], float64[:, :])")
-def refh_thrust_limits(fdata, idata, o, h_ft, mach, tlimit, limits, counts, seen):
-    """(Tmax, Tmin) (lbf) into ``limits`` (2): the tables over (altitude, Mach) with TLIMIT, else the
-    TLIMIT-off constants (section 4.4)."""
-    if tlimit:
-        stack_lookup(fdata, idata, idata[o + ENG_LIMITS], h_ft, mach, 0.0, limits, counts, seen)
-    else:
-        c = idata[o + ENG_FLOATS]
-        limits[0], limits[1] = fdata[c + ENG_F_OFF_MAX], fdata[c + ENG_F_OFF_MIN]
-
-
-@kernel("void(float64[:], int64[:], int64, float64[:], float64, float64, boolean, float64[:], int64[:], "
-        "float64[:, :])")
-def refh_thrust(fdata, idata, o, states, h_ft, mach, tlimit, thrust, counts, seen):
-    """Installed net thrust of each engine (lbf): T = Tmin + (Tmax - Tmin) (PLAf - PLAmin) / span (chapter 4)."""
-    c = idata[o + ENG_FLOATS]
-    if thrust.size >= 2:    # the thrust array takes the limits until it is overwritten: no allocation per call
-        refh_thrust_limits(fdata, idata, o, h_ft, mach, tlimit, thrust, counts, seen)
-        tmax, tmin = thrust[0], thrust[1]
-    else:
-        limits = np.empty(2)
-        refh_thrust_limits(fdata, idata, o, h_ft, mach, tlimit, limits, counts, seen)
-        tmax, tmin = limits[0], limits[1]
-    lag, lo, hi = fdata[c + ENG_F_LAG], fdata[c + ENG_F_PLA_MIN], fdata[c + ENG_F_PLA_MAX]
-    span = hi - lo
-    for e in range(idata[o + PLA_COUNT]):
-        plaf = clip(lag * states[2 * e + 1], lo, hi)
-        thrust[e] = tmin + (tmax - tmin) * (plaf - lo) / span
-
-
-@kernel("void(float64[:], int64[:], int64, float64[:], float64[:], float64[:])")
-def refh_rates(fdata, idata, o, states, pla_cmd_deg, state_dot):
-    """d/dt of the filter states (tll, wb per engine) for the commanded PLA (deg), figure 4.1."""
-    c = idata[o + ENG_FLOATS]
-    z, p, a = fdata[c + ENG_F_ZERO], fdata[c + ENG_F_POLE], fdata[c + ENG_F_LAG]
-    lo, hi = fdata[c + ENG_F_PLA_MIN], fdata[c + ENG_F_PLA_MAX]
-    lim = fdata[c + ENG_F_RATE] / a
-    for e in range(idata[o + PLA_COUNT]):
-        tll, wb = states[2 * e], states[2 * e + 1]
-        pla = clip(pla_cmd_deg[e], lo, hi)
-        y = (p / z) * pla + ((z - p) / z) * tll
-        state_dot[2 * e] = -p * tll + p * pla
-        state_dot[2 * e + 1] = clip(-a * wb + y, -lim, lim)
-
-
-@kernel("void(float64[:], int64[:], int64, float64[:], float64[:])")
-def refh_filtered_pla(fdata, idata, o, states, plaf):
-    """Each engine's filtered PLA (deg), PLAf = a wb."""
-    lag = fdata[idata[o + ENG_FLOATS] + ENG_F_LAG]
-    for e in range(idata[o + PLA_COUNT]):
-        plaf[e] = lag * states[2 * e + 1]
-
-
-@kernel("void(float64[:], int64[:], int64, float64[:], float64[:], boolean, float64[:, :], int64[:, :], "
-        "float64[:, :, :])")
-def _thrust_limits_batch(fdata, idata, o, h_ft, mach, tlimit, limits, counts, seen):
-    for a in range(h_ft.size):
-        refh_thrust_limits(fdata, idata, o, h_ft[a], mach[a], tlimit, limits[a], counts[a], seen[a])
 
 
 class PlaEngines(EngineSet):
@@ -251,7 +174,7 @@ class Engines(PlaEngines):
         n = h.size
         limits = np.empty((n, 2))
         counts, seen = kd.scratch(n)
-        _thrust_limits_batch(fdata, idata, offset, np.array(h.reshape(-1)), np.array(m.reshape(-1)), bool(tlimit),
+        refh_thrust_limits_batch(fdata, idata, offset, np.array(h.reshape(-1)), np.array(m.reshape(-1)), bool(tlimit),
                              limits, counts, seen)
         kd.absorb(counts, seen)
         return limits[:, 0].reshape(h.shape)[()], limits[:, 1].reshape(h.shape)[()]

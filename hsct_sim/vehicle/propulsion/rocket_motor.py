@@ -29,81 +29,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ...core.atmosphere import check_altitude, atmosphere_point
-from ...core.compiled import kernel
+from ...core.atmosphere import check_altitude
 from ...core.config_io import check_keys, number, require
 from ...core.kernel_data import KernelData
 from ...core.tables import DataFileError
-from .engine_set import ENGINES_ROCKET, EngineSet, clip
+from .engine_set import EngineSet
+from .kernels import ENGINES_ROCKET, G1, M_PROP, RK_FLOATS, TAU
 from .refh_engines import settled_thrust_range_lbf
-
-TAU, M_PROP, G1, G2 = range(4)   # engine-state indices
-
-# Header in idata from the pack offset o: 1 if the nozzle gimbals (states and inputs G1, G2), the offset in
-# fdata of the RK_F_* constants (the last three: nozzle exit from the ARC, body axes, ft).
-RK_GIMBALLED, RK_FLOATS = 0, 1
-(RK_F_REF_THRUST, RK_F_REF_PRESSURE, RK_F_EXIT_AREA, RK_F_ISP, RK_F_LAG, RK_F_TAU_MIN, RK_F_TAU_MAX, RK_F_GIMBAL,
- RK_F_NOZZLE) = range(9)
-_DEG = np.pi / 180.0             # np.radians' factor
-
-
-@kernel("float64(float64[:], int64[:], int64, float64[:])")
-def rocket_reference_thrust(fdata, idata, o, states):
-    """F_pref = tau/100 F_ref (lbf) while propellant remains, else zero."""
-    c = idata[o + RK_FLOATS]
-    if states[M_PROP] > 0.0:
-        tau = clip(states[TAU], fdata[c + RK_F_TAU_MIN], fdata[c + RK_F_TAU_MAX])
-        return tau / 100.0 * fdata[c + RK_F_REF_THRUST]
-    return 0.0
-
-
-@kernel("void(float64[:], int64[:], int64, float64[:], float64, float64[:])")
-def rocket_thrust(fdata, idata, o, states, h_ft, thrust):
-    """Thrust magnitude (lbf), eq. [RK 4]: F_pref + (p_ref - p_a) A_e at the ambient pressure of ``h_ft``;
-    zero with the motor off or burnt out."""
-    c = idata[o + RK_FLOATS]
-    f_pref = rocket_reference_thrust(fdata, idata, o, states)
-    if f_pref > 0.0:
-        air = np.empty(7)
-        atmosphere_point(h_ft, air)
-        thrust[0] = f_pref + (fdata[c + RK_F_REF_PRESSURE] - air[1]) * fdata[c + RK_F_EXIT_AREA]
-    else:
-        thrust[0] = 0.0
-
-
-@kernel("void(float64[:], int64[:], int64, float64[:], float64[:], float64[:])")
-def rocket_rates(fdata, idata, o, states, inputs, state_dot):
-    """The command lags toward the limited commands, and the burn dm/dt = -F_pref / I_sp, eq. [RK 10]."""
-    c = idata[o + RK_FLOATS]
-    lag = fdata[c + RK_F_LAG]
-    state_dot[TAU] = (clip(inputs[0], fdata[c + RK_F_TAU_MIN], fdata[c + RK_F_TAU_MAX]) - states[TAU]) / lag
-    state_dot[M_PROP] = -rocket_reference_thrust(fdata, idata, o, states) / fdata[c + RK_F_ISP]
-    if idata[o + RK_GIMBALLED]:
-        g = fdata[c + RK_F_GIMBAL]
-        state_dot[G1] = (clip(inputs[1], -g, g) - states[G1]) / lag
-        state_dot[G2] = (clip(inputs[2], -g, g) - states[G2]) / lag
-
-
-@kernel("void(float64[:], int64[:], int64, float64[:], float64[:], float64[:])")
-def rocket_forces(fdata, idata, o, thrust, states, f_arc):
-    """Thrust force along [cos g2 cos g1, cos g2 sin g1, -sin g2], eq. [RK 3], and its moment r x F about the
-    ARC (the L_p, M_p, N_p of [RK 11]), body axes."""
-    if idata[o + RK_GIMBALLED]:
-        g1, g2 = states[G1] * _DEG, states[G2] * _DEG
-        ax, ay, az = np.cos(g2) * np.cos(g1), np.cos(g2) * np.sin(g1), -np.sin(g2)
-    else:
-        ax, ay, az = 1.0, 0.0, -0.0      # the fixed nozzle: cos 0, sin 0 of the formula above
-    n = idata[o + RK_FLOATS] + RK_F_NOZZLE
-    rx, ry, rz = fdata[n], fdata[n + 1], fdata[n + 2]
-    fx, fy, fz = thrust[0] * ax, thrust[0] * ay, thrust[0] * az
-    f_arc[0], f_arc[1], f_arc[2] = fx, fy, fz
-    f_arc[3], f_arc[4], f_arc[5] = ry * fz - rz * fy, rz * fx - rx * fz, rx * fy - ry * fx
-
-
-@kernel("void(float64[:], int64[:], int64, float64[:], float64[:])")
-def rocket_filtered_pla(fdata, idata, o, states, plaf):
-    """The delivered thrust command tau (%), the motor's analogue of a filtered power lever."""
-    plaf[0] = states[TAU]
 
 
 @dataclass

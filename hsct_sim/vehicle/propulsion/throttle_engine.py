@@ -27,42 +27,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ...core.compiled import kernel
 from ...core.config_io import check_keys, number, require
 from ...core.kernel_data import KernelData
 from ...core.tables import DataFileError
-from .engine_set import ENGINES_THROTTLE, clip
-from .refh_engines import PLA_COUNT, PlaEngines
-
-# Header in idata after the PLA_* entries (thrust lines) of refh_engines: offset in fdata of THR_F_* constants,
-# which end with the thrust per percent throttle of each engine (k).
-THR_FLOATS = 2
-THR_F_LAG, THR_F_MIN, THR_F_MAX, THR_F_GAINS = range(4)
-
-
-@kernel("void(float64[:], int64[:], int64, float64[:], float64[:])")
-def throttle_thrust(fdata, idata, o, states, thrust):
-    """Thrust of each engine (lbf): IFENGN's THRUST(I) = 24000 THR, of the delivered throttle (%) limited."""
-    c = idata[o + THR_FLOATS]
-    lo, hi = fdata[c + THR_F_MIN], fdata[c + THR_F_MAX]
-    for e in range(idata[o + PLA_COUNT]):
-        thrust[e] = clip(states[e], lo, hi) * fdata[c + THR_F_GAINS + e]
-
-
-@kernel("void(float64[:], int64[:], int64, float64[:], float64[:], float64[:])")
-def throttle_rates(fdata, idata, o, states, throttle_cmd_pct, state_dot):
-    """The delivered throttle's first-order lag toward the limited command (%/s)."""
-    c = idata[o + THR_FLOATS]
-    lag, lo, hi = fdata[c + THR_F_LAG], fdata[c + THR_F_MIN], fdata[c + THR_F_MAX]
-    for e in range(idata[o + PLA_COUNT]):
-        state_dot[e] = (clip(throttle_cmd_pct[e], lo, hi) - states[e]) / lag
-
-
-@kernel("void(float64[:], int64[:], int64, float64[:], float64[:])")
-def throttle_filtered_pla(fdata, idata, o, states, plaf):
-    """The delivered throttle (%) of each engine, its 'filtered power lever'."""
-    for e in range(idata[o + PLA_COUNT]):
-        plaf[e] = states[e]
+from .kernels import ENGINES_THROTTLE, THR_FLOATS
+from .refh_engines import PlaEngines
 
 
 @dataclass
