@@ -66,14 +66,17 @@ class KernelCompileError(RuntimeError):
     """A physics kernel could not be compiled."""
 
 
-def kernel(signature: str, parallel: bool = False):
+def kernel(signature: str, parallel: bool = False, inline: bool = False):
     """``@kernel("void(float64[:], float64[:, :])")``: compile the function now, cached, without the GIL.
 
     ``parallel``: the kernel's ``numba.prange`` loops run on all cores (batches of aircraft).
+    ``inline``: kernels that call it get its body in line (numba IR inlining) instead of a call; for the
+    small per-aircraft pieces, where a call with its array arguments costs more than the arithmetic.
     """
     def compile_(fn):
         try:
-            return numba.njit(signature, cache=True, nogil=True, error_model="numpy", parallel=parallel)(fn)
+            return numba.njit(signature, cache=True, nogil=True, error_model="numpy", parallel=parallel,
+                              inline="always" if inline else "never")(fn)
         except Exception as exc:
             raise KernelCompileError(f"numba could not compile the kernel {fn.__module__}.{fn.__qualname__} "
                                      f"({signature}): {exc}") from exc
