@@ -54,7 +54,6 @@ from .kernels import (
 _ENGINE_KEYS = {"name", "bs_in", "bl_in", "wl_in", "incidence_deg", "toe_deg"}
 
 
-
 def settled_thrust_range_lbf(engines, states, h_ft, mach, tlimit: bool) -> tuple:
     """(thrust_max, thrust_min) per engine (n, k), lbf, of an engine set without thrust-limit tables.
 
