@@ -66,24 +66,27 @@ class KernelCompileError(RuntimeError):
     """A physics kernel could not be compiled."""
 
 
-def kernel(signature: str, parallel: bool = False, on_first_call: bool = False):
+def kernel(signature: str, parallel: bool = False, on_first_call: bool = False, inline: bool = False):
     """``@kernel("void(float64[:], float64[:, :])")``: compile the function now, cached, without the GIL.
 
     ``parallel``: the kernel's ``numba.prange`` loops run on all cores (batches of aircraft).
     ``on_first_call``: compile it (or load it from the cache) when Python first calls it, not at import:
     for the large entry points a run may never use (a parallel build, a batch API); such a kernel is
     called from Python only.
+    ``inline``: kernels that call it get its body in line (numba IR inlining) instead of a call; for the
+    small per-aircraft pieces, where a call with its array arguments costs more than the arithmetic.
     """
     def compile_(fn):
         if on_first_call:
             return _FirstCall(fn, signature, parallel)
-        return _compile(fn, signature, parallel)
+        return _compile(fn, signature, parallel, inline)
     return compile_
 
 
-def _compile(fn, signature: str, parallel: bool):
+def _compile(fn, signature: str, parallel: bool, inline: bool = False):
     try:
-        return numba.njit(signature, cache=True, nogil=True, error_model="numpy", parallel=parallel)(fn)
+        return numba.njit(signature, cache=True, nogil=True, error_model="numpy", parallel=parallel,
+                          inline="always" if inline else "never")(fn)
     except Exception as exc:
         raise KernelCompileError(f"numba could not compile the kernel {fn.__module__}.{fn.__qualname__} "
                                  f"({signature}): {exc}") from exc

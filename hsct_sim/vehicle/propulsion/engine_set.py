@@ -2,6 +2,9 @@
 
 An engine set is ``count`` engines with states appended to the rigid-body state
 and inputs appended to the surfaces; arrays carry the leading aircraft axis.
+Every engine set's per-step physics (thrust, forces, state rates, filtered PLA)
+is a compiled kernel of its kind (:mod:`hsct_sim.vehicle.propulsion.kernels`);
+the methods here run those kernels over a batch of aircraft.
 """
 from __future__ import annotations
 
@@ -9,9 +12,16 @@ from typing import Protocol
 
 import numpy as np
 
+from .kernels import PART_FILTERED_PLA, PART_FORCES, PART_RATES, PART_THRUST, run_part
+
 
 class EngineSet(Protocol):
-    """What :class:`hsct_sim.vehicle.model.AircraftModel` needs of a vehicle's engines."""
+    """What :class:`hsct_sim.vehicle.model.AircraftModel` needs of a vehicle's engines.
+
+    An engine set names its compiled kind (``kernel_kind``, one of ``ENGINES_*``) and writes its data into a
+    :class:`hsct_sim.core.kernel_data.KernelData` (``pack(kd) -> header offset``); the per-step methods below
+    run the kernels of that kind.
+    """
 
     count: int
     state_names: tuple
@@ -21,21 +31,31 @@ class EngineSet(Protocol):
     input_min: np.ndarray
     input_max: np.ndarray
     propellant_states: tuple   # indices of the states holding propellant on board (slug); () if none
+    kernel_kind: int
+
+    def pack(self, kd) -> int:
+        """Write the constants and tables into ``kd``; return the offset of the header in ``idata``."""
 
     def steady_states(self, inputs) -> np.ndarray:
         """Engine states (n, n_states) in equilibrium at the inputs (n, n_inputs)."""
 
     def state_derivatives(self, states, inputs) -> np.ndarray:
-        """d(states)/dt (n, n_states)."""
+        """d(states)/dt (n, n_states) at the engine inputs (n, n_inputs)."""
+        return run_part(self, PART_RATES, states, inputs=inputs)["state_dot"]
 
-    def thrust_lbf(self, states, h_ft, mach, tlimit: bool) -> np.ndarray:
-        """Thrust of each engine (n, count), lbf; ``tlimit`` is the report's TLIMIT flag."""
+    def thrust_lbf(self, states, h_ft, mach, tlimit: bool = True) -> np.ndarray:
+        """Thrust of each engine (n, count), lbf, at altitude ``h_ft`` (ft) and Mach; ``tlimit`` is the
+        report's TLIMIT flag."""
+        return run_part(self, PART_THRUST, states, h_ft=h_ft, mach=mach, tlimit=tlimit)["thrust"]
 
-    def forces_arc(self, thrust_lbf, states) -> np.ndarray:
-        """Propulsive force and moment about the ARC (n, 6), lbf and ft-lbf."""
+    def forces_arc(self, thrust_lbf, states=None) -> np.ndarray:
+        """Propulsive force and moment about the ARC (n, 6), body axes, lbf and ft-lbf, of the thrusts
+        ``thrust_lbf`` (n, count); ``states`` (n, n_states) only where the thrust line moves (a gimbal)."""
+        return run_part(self, PART_FORCES, states, thrust=thrust_lbf)["f_arc"]
 
     def filtered_pla_deg(self, states) -> np.ndarray:
-        """Each engine's filtered power-lever angle (n, count), deg (or the motor's throttle)."""
+        """Each engine's filtered power-lever angle (n, count), deg (or the motor's throttle, %)."""
+        return run_part(self, PART_FILTERED_PLA, states)["plaf"]
 
     def out_of_range_counts(self) -> dict[str, int]:
         """Table lookups clamped to a grid since load; engines without tables inherit this."""

@@ -30,9 +30,26 @@ from dataclasses import dataclass
 import numpy as np
 
 from ...core.config_io import check_keys, load_yaml, number, require
-from ...core.frames import cross
+from ...core.kernel_data import KernelData
 from ...core.tables import DataFileError, Table, TableStack
 from .engine_set import EngineSet
+from .kernels import (
+    ENG_F_LAG,
+    ENG_F_OFF_MAX,
+    ENG_F_OFF_MIN,
+    ENG_F_PLA_MAX,
+    ENG_F_PLA_MIN,
+    ENG_F_POLE,
+    ENG_F_RATE,
+    ENG_F_ZERO,
+    ENG_FLOATS,
+    ENG_LIMITS,
+    ENGINES_REFH,
+    PLA_COUNT,
+    PLA_GEOMETRY,
+    packed,
+    refh_thrust_limits_batch,
+)
 
 _ENGINE_KEYS = {"name", "bs_in", "bl_in", "wl_in", "incidence_deg", "toe_deg"}
 
@@ -84,11 +101,13 @@ class PlaEngines(EngineSet):
     def input_max(self) -> np.ndarray:
         return np.full(len(self.names), self.pla_max_deg)
 
-    def forces_arc(self, thrust_lbf, states=None) -> np.ndarray:
-        """Thrust forces and moments about the ARC, body axes (n, 6) (table 4.2; [TP2835 App. B] r x F)."""
-        f_each = thrust_lbf[..., None] * self.thrust_axes                 # (n, k, 3)
-        m_each = cross(self.positions_arc_ft, f_each)
-        return np.concatenate([f_each.sum(axis=-2), m_each.sum(axis=-2)], axis=-1)
+    def pack_geometry(self, kd: KernelData, n_header: int) -> int:
+        """Reserve a header of ``n_header`` ints starting with the PLA_* entries, store the thrust lines."""
+        o = kd.ints([0] * n_header)
+        kd.set_int(o + PLA_COUNT, len(self.names))
+        kd.set_int(o + PLA_GEOMETRY, kd.floats(np.asarray(self.positions_arc_ft, dtype=float).reshape(-1)))
+        kd.floats(np.asarray(self.thrust_axes, dtype=float).reshape(-1))
+        return o
 
 
 @dataclass
@@ -108,8 +127,22 @@ class Engines(PlaEngines):
     pla_max_deg: float
     source: str = ""
 
+    kernel_kind = ENGINES_REFH
+
     def __post_init__(self):
         self._limits = TableStack([self.thrust_max, self.thrust_min])
+
+    def pack(self, kd: KernelData) -> int:
+        """Write the engines' constants and thrust-limit tables into ``kd``; the header is PLA_*, ENG_*."""
+        o = self.pack_geometry(kd, 4)
+        consts = np.empty(8)
+        consts[[ENG_F_ZERO, ENG_F_POLE, ENG_F_LAG, ENG_F_RATE]] = (self.zero_rad_s, self.pole_rad_s, self.lag_rad_s,
+                                                                   self.rate_limit_deg_s)
+        consts[[ENG_F_PLA_MIN, ENG_F_PLA_MAX, ENG_F_OFF_MAX, ENG_F_OFF_MIN]] = (
+            self.pla_min_deg, self.pla_max_deg, self.tlimit_off_max_lbf, self.tlimit_off_min_lbf)
+        kd.set_int(o + ENG_FLOATS, kd.floats(consts))
+        kd.set_int(o + ENG_LIMITS, kd.table_stack(self._limits))
+        return o
 
     def out_of_range_counts(self) -> dict:
         """Thrust-limit lookups outside the (altitude, Mach) grid since loading (clamped)."""
@@ -132,43 +165,24 @@ class Engines(PlaEngines):
         pla = np.minimum(np.maximum(pla_deg, self.pla_min_deg), self.pla_max_deg)
         return np.stack([pla, pla / self.lag_rad_s], axis=-1).reshape(pla.shape[:-1] + (2 * self.count,))
 
-    def state_derivatives(self, states, pla_cmd_deg) -> np.ndarray:
-        """d/dt of the filter states (n, 2k) for commanded PLA (n, k), figure 4.1."""
-        tll, wb = states[..., 0::2], states[..., 1::2]
-        pla = np.minimum(np.maximum(pla_cmd_deg, self.pla_min_deg), self.pla_max_deg)
-        p, z, a = self.pole_rad_s, self.zero_rad_s, self.lag_rad_s
-        tll_dot = -p * tll + p * pla
-        y = (p / z) * pla + ((z - p) / z) * tll
-        lim = self.rate_limit_deg_s / a
-        wb_dot = np.minimum(np.maximum(-a * wb + y, -lim), lim)
-        out = np.empty_like(states)
-        out[..., 0::2] = tll_dot
-        out[..., 1::2] = wb_dot
-        return out
-
-    def filtered_pla_deg(self, states) -> np.ndarray:
-        return self.lag_rad_s * states[..., 1::2]
-
     def thrust_limits_lbf(self, h_ft, mach, tlimit: bool):
-        """(Tmax, Tmin) per engine (n,), from the tables or the TLIMIT-off constants."""
-        if not tlimit:
-            shape = np.shape(h_ft)
-            return np.full(shape, self.tlimit_off_max_lbf), np.full(shape, self.tlimit_off_min_lbf)
-        limits = self._limits(h_ft, mach)
-        return limits[..., 0], limits[..., 1]
+        """(Tmax, Tmin) per engine, each with the shape of ``h_ft`` and ``mach`` broadcast, from the tables or
+        the TLIMIT-off constants."""
+        kd, offset, fdata, idata, _ = packed(self)
+        h, m = np.broadcast_arrays(np.asarray(h_ft, dtype=float), np.asarray(mach, dtype=float))
+        n = h.size
+        limits = np.empty((n, 2))
+        counts, seen = kd.scratch(n)
+        refh_thrust_limits_batch(fdata, idata, offset, np.array(h.reshape(-1)), np.array(m.reshape(-1)), bool(tlimit),
+                             limits, counts, seen)
+        kd.absorb(counts, seen)
+        return limits[:, 0].reshape(h.shape)[()], limits[:, 1].reshape(h.shape)[()]
 
     def thrust_range_lbf(self, states, h_ft, mach, tlimit: bool) -> tuple:
         """(Tmax, Tmin) per engine (n, k), lbf: the thrust-limit tables (TLIMIT), the same for every engine."""
         tmax, tmin = self.thrust_limits_lbf(h_ft, mach, tlimit)
         shape = np.shape(h_ft) + (self.count,)
         return np.broadcast_to(np.asarray(tmax)[..., None], shape), np.broadcast_to(np.asarray(tmin)[..., None], shape)
-
-    def thrust_lbf(self, states, h_ft, mach, tlimit: bool) -> np.ndarray:
-        """Installed net thrust of each engine (n, k) (lbf)."""
-        tmax, tmin = self.thrust_limits_lbf(h_ft, mach, tlimit)
-        plaf = np.minimum(np.maximum(self.filtered_pla_deg(states), self.pla_min_deg), self.pla_max_deg)
-        span = self.pla_max_deg - self.pla_min_deg
-        return tmin[..., None] + (tmax - tmin)[..., None] * (plaf - self.pla_min_deg) / span
 
     @classmethod
     def from_file(cls, path, arc_bs_bl_wl_in) -> "Engines":

@@ -29,14 +29,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ...core.atmosphere import atmosphere
+from ...core.atmosphere import check_altitude
 from ...core.config_io import check_keys, number, require
-from ...core.frames import cross
+from ...core.kernel_data import KernelData
 from ...core.tables import DataFileError
 from .engine_set import EngineSet
+from .kernels import ENGINES_ROCKET, G1, M_PROP, RK_FLOATS, TAU
 from .refh_engines import settled_thrust_range_lbf
-
-TAU, M_PROP, G1, G2 = range(4)   # engine-state indices
 
 
 @dataclass
@@ -53,6 +52,8 @@ class RocketMotor(EngineSet):
     gimbal_limit_deg: float = 0.0
     source: str = ""
     names: tuple = ("motor",)
+
+    kernel_kind = ENGINES_ROCKET
 
     @property
     def count(self) -> int:
@@ -83,39 +84,26 @@ class RocketMotor(EngineSet):
         self.input_min = np.array([self.tau_min_pct] + [-self.gimbal_limit_deg] * (2 if self.gimballed else 0))
         self.input_max = np.array([self.tau_max_pct] + [self.gimbal_limit_deg] * (2 if self.gimballed else 0))
 
+    def pack(self, kd: KernelData) -> int:
+        """Write the RK_F_* constants into ``kd``; the header is RK_GIMBALLED, RK_FLOATS."""
+        o = kd.ints([int(self.gimballed), 0])
+        kd.set_int(o + RK_FLOATS, kd.floats(np.concatenate([
+            [self.reference_thrust_lbf, self.reference_pressure_psf, self.exit_area_ft2, self.isp_fps, self.lag_s,
+             self.tau_min_pct, self.tau_max_pct, self.gimbal_limit_deg], np.asarray(self.nozzle_arc_ft, dtype=float)])))
+        return o
+
     @property
     def propellant_states(self) -> tuple:
         return (M_PROP,)
 
-    def _limit(self, cmd):
-        return np.minimum(np.maximum(cmd, self.input_min), self.input_max)
-
     def steady_states(self, inputs) -> np.ndarray:
         """States in equilibrium at the commands (n, m) -> (n, k); the propellant is set by the caller."""
-        cmd = self._limit(np.atleast_2d(np.asarray(inputs, dtype=float)))
+        cmd = np.minimum(np.maximum(np.atleast_2d(np.asarray(inputs, dtype=float)), self.input_min), self.input_max)
         x = np.zeros(cmd.shape[:-1] + (len(self.state_names),))
         x[..., TAU] = cmd[..., 0]
         if self.gimballed:
             x[..., G1:] = cmd[..., 1:]
         return x
-
-    def _reference_thrust(self, states):
-        """F_pref (lbf) while propellant remains, else zero."""
-        tau = np.minimum(np.maximum(states[..., TAU], self.tau_min_pct), self.tau_max_pct)
-        return np.where(states[..., M_PROP] > 0.0, tau / 100.0 * self.reference_thrust_lbf, 0.0)
-
-    def state_derivatives(self, states, inputs) -> np.ndarray:
-        cmd = self._limit(inputs)
-        xdot = np.zeros_like(states)
-        xdot[..., TAU] = (cmd[..., 0] - states[..., TAU]) / self.lag_s
-        xdot[..., M_PROP] = -self._reference_thrust(states) / self.isp_fps            # [RK 10]
-        if self.gimballed:
-            xdot[..., G1:] = (cmd[..., 1:] - states[..., G1:]) / self.lag_s
-        return xdot
-
-    def filtered_pla_deg(self, states) -> np.ndarray:
-        """The delivered thrust command tau (%), the motor's analogue of a filtered power lever."""
-        return states[..., TAU:TAU + 1]
 
     def thrust_range_lbf(self, states, h_ft, mach, tlimit: bool = True) -> tuple:
         """(thrust_max, thrust_min) (n, 1), lbf: eq. [RK 4] at the command limits while it burns (see
@@ -123,22 +111,14 @@ class RocketMotor(EngineSet):
         return settled_thrust_range_lbf(self, states, h_ft, mach, tlimit)
 
     def thrust_lbf(self, states, h_ft, mach, tlimit: bool = True) -> np.ndarray:
-        """Thrust magnitude (n, 1) (lbf), eq. [RK 4]; zero with the motor off or burnt out."""
-        f_pref = self._reference_thrust(states)
-        p_a = atmosphere(h_ft).pressure_psf
-        burning = f_pref > 0.0
-        return np.where(burning, f_pref + (self.reference_pressure_psf - p_a) * self.exit_area_ft2, 0.0)[..., None]
-
-    def thrust_axis(self, states) -> np.ndarray:
-        """Unit thrust direction in body axes (n, 3), eq. [RK 3]."""
-        g1 = np.radians(states[..., G1]) if self.gimballed else np.zeros(states.shape[:-1])
-        g2 = np.radians(states[..., G2]) if self.gimballed else np.zeros(states.shape[:-1])
-        return np.stack([np.cos(g2) * np.cos(g1), np.cos(g2) * np.sin(g1), -np.sin(g2)], axis=-1)
+        """Thrust magnitude (n, 1) (lbf), eq. [RK 4] (:func:`rocket_thrust`); ValueError for an altitude outside
+        the standard atmosphere's range."""
+        check_altitude(np.asarray(h_ft, dtype=float))
+        return super().thrust_lbf(states, h_ft, mach, tlimit)
 
     def forces_arc(self, thrust_lbf, states) -> np.ndarray:
-        """Thrust force [RK 3] and its moment r x F about the ARC (the L_p, M_p, N_p of [RK 11]), body axes (n, 6)."""
-        f = thrust_lbf[..., 0:1] * self.thrust_axis(states)
-        return np.concatenate([f, cross(self.nozzle_arc_ft, f)], axis=-1)
+        """Thrust force [RK 3] and its moment about the ARC (n, 6), body axes (:func:`rocket_forces`)."""
+        return super().forces_arc(thrust_lbf, states)
 
     @classmethod
     def from_dict(cls, data: dict, arc_bs_bl_wl_in, src: str) -> "RocketMotor":
