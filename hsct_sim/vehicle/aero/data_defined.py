@@ -20,9 +20,12 @@ from dataclasses import fields
 
 import numpy as np
 
+from ...core.compiled import kernel
 from ...core.config_io import check_keys
+from ...core.kernel_data import KernelData
 from ...core.tables import DataFileError
-from .coefficients import STEADY, AeroCoefficients, AeroInputs, AeroModel
+from .coefficients import (AERO_DATA_DEFINED, AI_ALPHA, AI_BETA, AI_P, AI_Q, AI_R, AI_VT, C_CD, C_CY, STEADY,
+                           AeroCoefficients, AeroInputs, AeroModel)
 from .forces import MIN_SPEED_FPS
 
 _BASE_VARIABLES = ("0", "alpha", "beta", "alpha2", "p", "q", "r")
@@ -30,12 +33,13 @@ _UNSTEADY = tuple(f.name for f in fields(AeroCoefficients) if f.name not in STEA
 
 
 class DataDefinedAero(AeroModel):
+    kernel_kind = AERO_DATA_DEFINED
+
     def __init__(self, steady: dict, unsteady: dict, surface_names: tuple, b_ft: float, cbar_ft: float):
         self.surface_names = surface_names
         self.b_ft, self.cbar_ft = b_ft, cbar_ft
-        self._steady = steady        # {coef: {variable: value}}
+        self._steady = steady        # {coef: {variable: value}}, in the order the data give them
         self._unsteady = unsteady    # {name: value}
-        self._surf = {c: np.array([steady[c].get(s, 0.0) for s in surface_names]) for c in STEADY}
 
     @classmethod
     def from_dict(cls, data: dict, surface_names: tuple, b_ft: float, cbar_ft: float, src: str) -> "DataDefinedAero":
@@ -63,25 +67,68 @@ class DataDefinedAero(AeroModel):
         return cls(steady, unsteady, surface_names, b_ft, cbar_ft)
 
     def coefficients(self, inp: AeroInputs, rigid: bool = True) -> AeroCoefficients:
-        a, b = inp.alpha_rad, inp.beta_rad
-        ca, sa = np.cos(a), np.sin(a)
-        two_v = 2.0 * np.maximum(inp.vt_fps, MIN_SPEED_FPS)
-        ps = (inp.p_rps * ca + inp.r_rps * sa) * self.b_ft / two_v
-        qs = inp.q_rps * self.cbar_ft / two_v
-        rs = (inp.r_rps * ca - inp.p_rps * sa) * self.b_ft / two_v
-        variables = {"0": 1.0, "alpha": a, "beta": b, "alpha2": a * a, "p": ps, "q": qs, "r": rs}
-        values = {}
-        for coef in STEADY:
-            total = np.zeros(np.shape(a))
-            for var, k in self._steady[coef].items():
-                if var in variables:
-                    total = total + k * variables[var]
-            if self.surface_names:
-                total = total + inp.surfaces_deg @ self._surf[coef]
-            values[coef] = total
-        cd_w, cy_w = values["CD"], values["CY"]
-        cb, sb = np.cos(b), np.sin(b)
-        values["CD"], values["CY"] = cd_w * cb + cy_w * sb, cy_w * cb - cd_w * sb
-        zeros = np.zeros(np.shape(a))
-        values.update({k: zeros + self._unsteady.get(k, 0.0) for k in _UNSTEADY})
-        return AeroCoefficients(**values)
+        """Stability-frame coefficients about the ARC of a batch of aircraft, through :func:`data_defined_coefficients`."""
+        from .kernels import evaluate_coefficients   # the dispatcher imports this module's kernel
+        return evaluate_coefficients(self, inp, rigid)
+
+    def pack(self, kd: KernelData) -> int:
+        """Write the terms into ``kd``; the header layout is ``_H_*``, the floats' ``_F_*``."""
+        header = kd.ints([0] * _H_SIZE)
+        kd.set_int(header + _H_N_SURF, len(self.surface_names))
+        values = np.zeros((len(STEADY), _N_VARIABLES))
+        for c, coef in enumerate(STEADY):
+            # The data's order is kept: the sum is formed term by term in it.
+            terms = [(var, k) for var, k in self._steady[coef].items() if var in _BASE_VARIABLES]
+            kd.set_int(header + _H_TERMS + c * (1 + _N_VARIABLES), len(terms))
+            for j, (var, k) in enumerate(terms):
+                kd.set_int(header + _H_TERMS + c * (1 + _N_VARIABLES) + 1 + j, _BASE_VARIABLES.index(var))
+                values[c, j] = k
+        surf = np.array([[self._steady[c].get(s, 0.0) for s in self.surface_names] for c in STEADY])
+        kd.set_int(header + _H_FLOATS, kd.floats(np.concatenate((
+            [self.b_ft, self.cbar_ft], [self._unsteady.get(k, 0.0) for k in _UNSTEADY], values.reshape(-1),
+            surf.reshape(-1)))))
+        return header
+
+
+# Header of a packed DataDefinedAero in idata: offset of its floats, number of surfaces, then per steady
+# coefficient (STEADY order) its number of terms and each term's variable (index into _BASE_VARIABLES), padded to
+# _N_VARIABLES.  Its floats: b, cbar, the 15 unsteady derivatives (AeroCoefficients order), the term values
+# (6 x _N_VARIABLES, as the header's terms), the per-deg surface derivatives (6 x n_surfaces).
+_N_VARIABLES, _N_STEADY, _N_UNSTEADY = len(_BASE_VARIABLES), len(STEADY), len(_UNSTEADY)
+_H_FLOATS, _H_N_SURF, _H_TERMS = range(3)
+_H_SIZE = _H_TERMS + _N_STEADY * (1 + _N_VARIABLES)
+_F_B, _F_CBAR, _F_UNSTEADY = range(3)
+_F_TERMS = _F_UNSTEADY + _N_UNSTEADY
+_F_SURF = _F_TERMS + _N_STEADY * _N_VARIABLES
+
+
+@kernel("void(float64[:], int64[:], int64, float64[:], float64[:], boolean, float64[:], int64[:], float64[:, :])")
+def data_defined_coefficients(fdata, idata, o, ain, surfaces, rigid, coef, counts, seen):
+    """The sums of the module docstring for one aircraft into ``coef`` (AeroCoefficients order); no tables."""
+    f0, n_surf = idata[o + _H_FLOATS], idata[o + _H_N_SURF]
+    b_ft, cbar_ft = fdata[f0 + _F_B], fdata[f0 + _F_CBAR]
+    a, b = ain[AI_ALPHA], ain[AI_BETA]
+    ca, sa = np.cos(a), np.sin(a)
+    two_v = 2.0 * np.maximum(ain[AI_VT], MIN_SPEED_FPS)
+    variables = np.empty(_N_VARIABLES)       # in _BASE_VARIABLES order; rates nondimensional, stability axes
+    variables[0], variables[1], variables[2], variables[3] = 1.0, a, b, a * a
+    variables[4] = (ain[AI_P] * ca + ain[AI_R] * sa) * b_ft / two_v
+    variables[5] = ain[AI_Q] * cbar_ft / two_v
+    variables[6] = (ain[AI_R] * ca - ain[AI_P] * sa) * b_ft / two_v
+    for c in range(_N_STEADY):
+        h = o + _H_TERMS + c * (1 + _N_VARIABLES)
+        total = 0.0
+        for j in range(idata[h]):
+            total = total + fdata[f0 + _F_TERMS + c * _N_VARIABLES + j] * variables[idata[h + 1 + j]]
+        if n_surf:
+            dot = 0.0
+            for s in range(n_surf):
+                dot += surfaces[s] * fdata[f0 + _F_SURF + c * n_surf + s]
+            total = total + dot
+        coef[c] = total
+    # Drag and side force are wind-axis data: turned into the stability frame by beta.
+    cd_w, cy_w = coef[C_CD], coef[C_CY]
+    cb, sb = np.cos(b), np.sin(b)
+    coef[C_CD], coef[C_CY] = cd_w * cb + cy_w * sb, cy_w * cb - cd_w * sb
+    for k in range(_N_UNSTEADY):
+        coef[_N_STEADY + k] = fdata[f0 + _F_UNSTEADY + k]

@@ -36,9 +36,13 @@ from __future__ import annotations
 
 import numpy as np
 
+from ...core.compiled import kernel
 from ...core.config_io import check_keys, load_yaml, number
+from ...core.kernel_data import KernelData
 from ...core.tables import DataFileError
-from .coefficients import AeroCoefficients, AeroInputs, AeroModel
+from .coefficients import (AERO_LINEAR_DERIVATIVES, AI_ALPHA, AI_BETA, AI_H, AI_P, AI_Q, AI_R, AI_VT, C_CD_ADOT,
+                           C_CL_ADOT, C_CLROLL, C_CLROLL_BDOT, C_CM_ADOT, C_CN, C_CN_BDOT, C_CY_BDOT, N_COEFFICIENTS,
+                           STEADY, AeroCoefficients, AeroInputs, AeroModel)
 from .forces import MIN_SPEED_FPS
 
 COEFFICIENTS = ("CL", "CD", "CY", "Cl", "Cm", "Cn")
@@ -58,6 +62,8 @@ class LinearDerivativeAero(AeroModel):
     per surface, ``rad`` or ``deg``, the unit of delta_i (core inputs are deg).
     """
 
+    kernel_kind = AERO_LINEAR_DERIVATIVES
+
     def __init__(self, derivatives: dict, surface_names: tuple, b_ft: float, cbar_ft: float,
                  h0_ft: float = 0.0, v0_fps: float = 0.0, control_units: dict | None = None):
         self.surface_names = tuple(surface_names)
@@ -66,46 +72,23 @@ class LinearDerivativeAero(AeroModel):
         self.derivatives = {c: {t: float(v) for t, v in derivatives.get(c, {}).items()} for c in COEFFICIENTS}
         units = control_units or {}
         self.control_units = {s: units.get(s, "rad") for s in self.surface_names}
-        # Scale from the core's surface input (deg) to the data's control unit.
-        self._per_deg = np.array([_UNITS_PER_DEG[self.control_units[s]] for s in self.surface_names])
-        self._surf = {c: np.array([self.derivatives[c].get(s, 0.0) for s in self.surface_names])
-                      for c in COEFFICIENTS}
 
     def coefficients(self, inp: AeroInputs, rigid: bool = True) -> AeroCoefficients:
-        a, b = inp.alpha_rad, inp.beta_rad
-        two_v = 2.0 * np.maximum(inp.vt_fps, MIN_SPEED_FPS)
-        kb, kc = self.b_ft / two_v, self.cbar_ft / two_v
-        terms = {"0": np.ones(np.shape(a)), "h": inp.h_ft - self.h0_ft, "v": inp.vt_fps - self.v0_fps,
-                 "alpha": a, "beta": b, "p": inp.p_rps * kb, "q": inp.q_rps * kc, "r": inp.r_rps * kb}
-        controls = inp.surfaces_deg * self._per_deg if self.surface_names else None
-        steady = {}
-        for c in COEFFICIENTS:
-            d = self.derivatives[c]
-            total = np.zeros(np.shape(a))
-            for t, value in terms.items():
-                k = d.get(t, 0.0)
-                if k:
-                    total = total + k * value
-            if controls is not None:
-                total = total + controls @ self._surf[c]
-            steady[c] = total
-        ca, sa = np.cos(a), np.sin(a)
+        """Stability-frame coefficients about the ARC of a batch of aircraft, through :func:`linear_coefficients`."""
+        from .kernels import evaluate_coefficients   # the dispatcher imports this module's kernel
+        return evaluate_coefficients(self, inp, rigid)
 
-        def to_stability(roll, yaw):
-            # Body-axis moments to stability axes (rotation by alpha about y).
-            return roll * ca + yaw * sa, yaw * ca - roll * sa
-
-        cl_s, cn_s = to_stability(steady["Cl"], steady["Cn"])
-        cl_bdot, cn_bdot = to_stability(self.derivatives["Cl"].get("beta_dot", 0.0),
-                                        self.derivatives["Cn"].get("beta_dot", 0.0))
-        zeros = np.zeros(np.shape(a))
-        unsteady = {f"{c}_adot": zeros + self.derivatives[c].get("alpha_dot", 0.0) for c in ("CD", "CL", "Cm")}
-        unsteady.update(CY_bdot=zeros + self.derivatives["CY"].get("beta_dot", 0.0),
-                        Cl_bdot=zeros + cl_bdot, Cn_bdot=zeros + cn_bdot)
-        for k in ("CD_qdot", "CL_qdot", "Cm_qdot", "CY_pdot", "Cl_pdot", "Cn_pdot", "CY_rdot", "Cl_rdot", "Cn_rdot"):
-            unsteady[k] = zeros
-        return AeroCoefficients(CD=steady["CD"], CY=steady["CY"], CL=steady["CL"], Cl=cl_s, Cm=steady["Cm"],
-                                Cn=cn_s, **unsteady)
+    def pack(self, kd: KernelData) -> int:
+        """Write the derivatives into ``kd``; the header layout is ``_H_*``, the floats' ``_F_*``."""
+        d = self.derivatives
+        steady = [[d[c].get(t, 0.0) for t in _STEADY_TERMS] for c in STEADY]
+        surf = [[d[c].get(s, 0.0) for s in self.surface_names] for c in STEADY]
+        # Scale from the core's surface input (deg) to the data's control unit.
+        per_deg = [_UNITS_PER_DEG[self.control_units[s]] for s in self.surface_names]
+        unsteady = [d[c].get(t, 0.0) for c, t in _UNSTEADY_TERMS]
+        return kd.ints([kd.floats(np.concatenate((
+            [self.b_ft, self.cbar_ft, self.h0_ft, self.v0_fps], unsteady, np.reshape(steady, -1), per_deg,
+            np.reshape(surf, -1)))), len(self.surface_names)])
 
     def to_dict(self) -> dict:
         """The data mapping :meth:`from_dict` reads (without ``model``/``provenance``)."""
@@ -163,3 +146,53 @@ def load_linear_derivatives(spec: dict, geometry, src: str, base, files: list) -
         if extra:
             raise DataFileError(src, f"aero.{sorted(extra)[0]}", "give the data either inline or in 'file', not both")
     return LinearDerivativeAero.from_dict(data, geometry.surface_names, geometry.b_ft, geometry.cbar_ft, src)
+
+
+# Header of a packed LinearDerivativeAero in idata: offset of its floats, number of surfaces.  Its floats: b,
+# cbar, h0, V0, the six alpha-dot and beta-dot derivatives of _UNSTEADY_TERMS, the steady derivatives (6 x 8, STEADY
+# by _STEADY_TERMS), the per-deg scale of each surface's control unit, the control derivatives (6 x n_surfaces).
+_STEADY_TERMS = TERMS[:8]
+_UNSTEADY_TERMS = (("CD", "alpha_dot"), ("CL", "alpha_dot"), ("Cm", "alpha_dot"),
+                   ("CY", "beta_dot"), ("Cl", "beta_dot"), ("Cn", "beta_dot"))
+_H_FLOATS, _H_N_SURF = range(2)
+_F_B, _F_CBAR, _F_H0, _F_V0, _F_UNSTEADY = range(5)
+_F_STEADY = _F_UNSTEADY + len(_UNSTEADY_TERMS)
+_N_STEADY, _N_TERMS = len(STEADY), len(_STEADY_TERMS)
+_F_PER_DEG = _F_STEADY + _N_STEADY * _N_TERMS
+
+
+@kernel("void(float64[:], int64[:], int64, float64[:], float64[:], boolean, float64[:], int64[:], float64[:, :])")
+def linear_coefficients(fdata, idata, o, ain, surfaces, rigid, coef, counts, seen):
+    """The TP-2835 linear equation (module docstring) for one aircraft into ``coef`` (AeroCoefficients order)."""
+    f0, n_surf = idata[o + _H_FLOATS], idata[o + _H_N_SURF]
+    a = ain[AI_ALPHA]
+    two_v = 2.0 * np.maximum(ain[AI_VT], MIN_SPEED_FPS)
+    kb, kc = fdata[f0 + _F_B] / two_v, fdata[f0 + _F_CBAR] / two_v
+    terms = np.empty(_N_TERMS)           # the values of _STEADY_TERMS
+    terms[0], terms[1], terms[2] = 1.0, ain[AI_H] - fdata[f0 + _F_H0], ain[AI_VT] - fdata[f0 + _F_V0]
+    terms[3], terms[4] = a, ain[AI_BETA]
+    terms[5], terms[6], terms[7] = ain[AI_P] * kb, ain[AI_Q] * kc, ain[AI_R] * kb
+    f_surf = f0 + _F_PER_DEG + n_surf
+    for c in range(_N_STEADY):
+        total = 0.0
+        for t in range(_N_TERMS):
+            k = fdata[f0 + _F_STEADY + c * _N_TERMS + t]
+            if k != 0.0:
+                total = total + k * terms[t]
+        if n_surf:
+            dot = 0.0
+            for s in range(n_surf):
+                dot += surfaces[s] * fdata[f0 + _F_PER_DEG + s] * fdata[f_surf + c * n_surf + s]
+            total = total + dot
+        coef[c] = total
+    for c in range(_N_STEADY, N_COEFFICIENTS):
+        coef[c] = 0.0
+    # Body-axis rolling and yawing moments (and their beta-dot derivatives) to stability axes: a rotation by alpha.
+    ca, sa = np.cos(a), np.sin(a)
+    roll, yaw = coef[C_CLROLL], coef[C_CN]
+    coef[C_CLROLL], coef[C_CN] = roll * ca + yaw * sa, yaw * ca - roll * sa
+    roll, yaw = fdata[f0 + _F_UNSTEADY + 4], fdata[f0 + _F_UNSTEADY + 5]
+    coef[C_CLROLL_BDOT], coef[C_CN_BDOT] = roll * ca + yaw * sa, yaw * ca - roll * sa
+    coef[C_CD_ADOT], coef[C_CL_ADOT], coef[C_CM_ADOT] = (fdata[f0 + _F_UNSTEADY], fdata[f0 + _F_UNSTEADY + 1],
+                                                         fdata[f0 + _F_UNSTEADY + 2])
+    coef[C_CY_BDOT] = fdata[f0 + _F_UNSTEADY + 3]

@@ -31,9 +31,13 @@ from __future__ import annotations
 
 import numpy as np
 
+from ...core.compiled import kernel
 from ...core.config_io import check_keys, load_yaml, number, require, require_mapping
+from ...core.kernel_data import KernelData, stack_lookup
 from ...core.tables import DataFileError, Table, TableStack
-from .coefficients import AeroCoefficients, AeroInputs
+from .coefficients import (AERO_ROCKET, AI_ALPHA, AI_BETA, AI_MACH, AI_P, AI_Q, AI_R, AI_THRUST, AI_VT, C_CD,
+                           C_CD_ADOT, C_CL, C_CL_ADOT, C_CLROLL, C_CLROLL_BDOT, C_CM, C_CM_ADOT, C_CN, C_CN_BDOT, C_CY,
+                           C_CY_BDOT, N_COEFFICIENTS, AeroCoefficients, AeroInputs)
 from .forces import MIN_SPEED_FPS
 
 FORMAT = "hsct_sim rocket aero 1"
@@ -43,10 +47,14 @@ MACH_TABLES = ("CN_q", "CM_q", "CN_alphadot", "CM_alphadot", "Cl_p",
 # The paper's table 1, in its order (derived from the tables above; pitch plane).
 TABLE1 = ("CN", "CL", "CM", "Xcp", "CA", "CD", "CY", "Cn", "Cl", "CN_alpha", "CM_alpha", "CY_beta", "Cn_beta",
           "CM_q", "CN_q", "CA_q", "CM_alphadot", "CN_alphadot", "Cl_p", "Cn_p", "CY_p", "Cl_r", "CY_r", "Cn_r")
+#: What :meth:`RocketAero.body_coefficients` returns, in the order of the kernel's body vector (``_B_*``).
+BODY = ("CX", "CY", "CZ", "Cl", "Cm", "Cn", "CN_alphadot", "CM_alphadot", "CN_q", "CM_q", "Cl_p")
 _FLOOR = 1e-12
 
 
 class RocketAero:
+    kernel_kind = AERO_ROCKET
+
     def __init__(self, tables: dict, mixing: np.ndarray, surface_names: tuple, d_ft: float, source: str = ""):
         self.tables = tables
         self.mixing = mixing                 # (3, n_fins): [roll, pitch, yaw] = mixing @ fins
@@ -59,57 +67,32 @@ class RocketAero:
     def out_of_range_counts(self) -> dict:
         return {"alpha_tables": self._alpha.out_of_range_count, "mach_tables": self._mach.out_of_range_count}
 
-    def effective_deflections_rad(self, surfaces_deg) -> np.ndarray:
-        """(delta_r, delta_eta, delta_zeta) (..., 3) in rad from the fin deflections (deg), figure 2."""
-        return np.radians(np.asarray(surfaces_deg, dtype=float) @ self.mixing.T)
+    def pack(self, kd: KernelData) -> int:
+        """Write the two stacks, d and the fin mixing into ``kd``; the header layout is ``_H_*``."""
+        return kd.ints([kd.floats(np.concatenate(([self.d_ft], self.mixing.reshape(-1)))),
+                        kd.table_stack(self._alpha), kd.table_stack(self._mach), len(self.surface_names)])
+
+    def _kernel(self, inp: AeroInputs):
+        """(batch shape, body vectors (n, len(BODY)), coefficients (n, 21)) through :func:`rocket_body`."""
+        from .kernels import aero_input_vectors, packed   # the dispatcher imports this module's kernels
+        kd, offset, fdata, idata = packed(self)
+        shape, ain, surfaces = aero_input_vectors(self, inp)
+        body, coef = np.empty((ain.shape[0], len(BODY))), np.empty((ain.shape[0], N_COEFFICIENTS))
+        counts, seen = kd.scratch(ain.shape[0])
+        _rocket_batch(fdata, idata, offset, ain, surfaces, body, coef, counts, seen)
+        kd.absorb(counts, seen)
+        return shape, body, coef
 
     def body_coefficients(self, inp: AeroInputs) -> dict:
-        """Body-axis force and moment coefficients about x_ref, eqs. [RK 2], [RK 12-15], and the rate derivatives."""
-        a, b = inp.alpha_rad, inp.beta_rad
-        u_hat, v_hat, w_hat = np.cos(a) * np.cos(b), np.sin(b), np.sin(a) * np.cos(b)
-        s_hat = np.hypot(v_hat, w_hat)                            # sin(alpha_t)
-        alpha_t_deg = np.degrees(np.arctan2(s_hat, u_hat))        # [RK 15]
-        t = self._alpha(inp.mach, alpha_t_deg)
-        c = self._mach(inp.mach)
-        col = {n: t[..., i] for i, n in enumerate(ALPHA_TABLES)} | {n: c[..., i] for i, n in enumerate(MACH_TABLES)}
-        powered = np.zeros(np.shape(a), bool) if inp.thrust_lbf is None else np.asarray(inp.thrust_lbf) > 0.0
-        ca = np.where(powered, col["CA"], col["CA_power_off"])
-        d_roll, d_pitch, d_yaw = np.moveaxis(self.effective_deflections_rad(inp.surfaces_deg), -1, 0)
-        k = self.d_ft / (2.0 * np.maximum(inp.vt_fps, MIN_SPEED_FPS))
-        p_hat, q_hat, r_hat = inp.p_rps * k, inp.q_rps * k, inp.r_rps * k
-        # C_N/sin(alpha_t) and C_M/sin(alpha_t) stay finite as alpha_t -> 0 (the slopes).
-        n_ratio = col["CN"] / np.maximum(s_hat, _FLOOR)
-        m_ratio = col["CM"] / np.maximum(s_hat, _FLOOR)
-        # CA_delta2 is per rad^2 of a pair's deflection (two fins); a roll deflection moves all four.  Each pair
-        # also sees the body's incidence in its own plane (alpha for the pitch pair, -beta for the yaw pair).
-        induced = (col["CA_delta2"] * (d_pitch ** 2 + d_yaw ** 2 + 2.0 * d_roll ** 2)
-                   + col["CA_alpha_delta"] * (np.arctan2(w_hat, u_hat) * d_pitch + np.arctan2(-v_hat, u_hat) * d_yaw))
-        return {
-            "CX": -(ca + induced),
-            "CY": -n_ratio * v_hat + col["CN_delta"] * d_yaw + col["CN_q"] * r_hat,
-            "CZ": -n_ratio * w_hat - col["CN_delta"] * d_pitch - col["CN_q"] * q_hat,
-            "Cl": col["Cl_delta"] * d_roll + col["Cl_p"] * p_hat,                             # [RK 12]
-            "Cm": m_ratio * w_hat + col["CM_delta"] * d_pitch + col["CM_q"] * q_hat,          # [RK 13], [RK 14]
-            "Cn": -m_ratio * v_hat + col["CM_delta"] * d_yaw + col["CM_q"] * r_hat,
-            "CN_alphadot": col["CN_alphadot"], "CM_alphadot": col["CM_alphadot"],
-        }
+        """Body-axis force and moment coefficients about x_ref, eqs. [RK 2], [RK 12-15], and the rate derivatives
+        (the names of ``BODY``), through the kernel :func:`rocket_body`."""
+        shape, body, _ = self._kernel(inp)
+        return {n: body[:, j].reshape(shape) for j, n in enumerate(BODY)}
 
     def coefficients(self, inp: AeroInputs, rigid: bool = True) -> AeroCoefficients:
         """The core's contract: stability-frame coefficients about the ARC (= x_ref); the rocket is rigid."""
-        bc = self.body_coefficients(inp)
-        ca, sa = np.cos(inp.alpha_rad), np.sin(inp.alpha_rad)
-        out = AeroCoefficients.zeros(np.shape(inp.alpha_rad))
-        out.CD = -(ca * bc["CX"] + sa * bc["CZ"])
-        out.CL = sa * bc["CX"] - ca * bc["CZ"]
-        out.CY = bc["CY"]
-        out.Cl = ca * bc["Cl"] + sa * bc["Cn"]
-        out.Cm = bc["Cm"]
-        out.Cn = -sa * bc["Cl"] + ca * bc["Cn"]
-        cn_ad, cm_ad = bc["CN_alphadot"], bc["CM_alphadot"]
-        out.CL_adot, out.CD_adot, out.Cm_adot = cn_ad * ca, cn_ad * sa, cm_ad
-        # The yaw plane is the pitch plane turned a quarter turn: beta plays -alpha.
-        out.CY_bdot, out.Cl_bdot, out.Cn_bdot = -cn_ad, -sa * cm_ad, -ca * cm_ad
-        return out
+        from .kernels import evaluate_coefficients
+        return evaluate_coefficients(self, inp, rigid)
 
     def table1(self, mach, alpha_deg, powered: bool = True, d_alpha_deg: float = 0.5) -> dict:
         """The paper's table 1 in the pitch plane (beta = 0, no deflection), per rad for derivatives.
@@ -125,23 +108,22 @@ class RocketAero:
             inp = AeroInputs(mach, np.radians(alpha_d), zeros, np.ones(mach.shape), zeros, zeros, zeros, zeros, zeros,
                              np.zeros(mach.shape + (len(self.surface_names),)), zeros,
                              np.full(mach.shape, 1.0 if powered else 0.0))
-            return self.body_coefficients(inp)
+            shape, body, coef = self._kernel(inp)
+            return {n: body[:, j].reshape(shape) for j, n in enumerate(BODY)}, coef
 
-        mid, up, down = at(alpha), at(alpha + d_alpha_deg), at(alpha - d_alpha_deg)
-        a = np.radians(alpha)
+        (mid, wind), (up, _), (down, _) = at(alpha), at(alpha + d_alpha_deg), at(alpha - d_alpha_deg)
         cn, ca_, cm = -mid["CZ"], -mid["CX"], mid["Cm"]
         slope = 1.0 / np.radians(2.0 * d_alpha_deg)
-        c = self._mach(mach)
-        col = {n: c[..., i] for i, n in enumerate(MACH_TABLES)}
         zero = np.zeros(mach.shape)
         cn_a, cm_a = (down["CZ"] - up["CZ"]) * slope, (up["Cm"] - down["Cm"]) * slope
-        return {"CN": cn, "CL": cn * np.cos(a) - ca_ * np.sin(a), "CM": cm,
+        # At beta = 0 the stability frame is the wind frame.
+        return {"CN": cn, "CL": wind[:, C_CL].reshape(mach.shape), "CM": cm,
                 "Xcp": -cm / np.where(np.abs(cn) > _FLOOR, cn, np.nan), "CA": ca_,
-                "CD": ca_ * np.cos(a) + cn * np.sin(a), "CY": zero, "Cn": zero, "Cl": zero,
+                "CD": wind[:, C_CD].reshape(mach.shape), "CY": zero, "Cn": zero, "Cl": zero,
                 "CN_alpha": cn_a, "CM_alpha": cm_a, "CY_beta": -cn_a, "Cn_beta": -cm_a,
-                "CM_q": col["CM_q"], "CN_q": col["CN_q"], "CA_q": zero,
-                "CM_alphadot": col["CM_alphadot"], "CN_alphadot": col["CN_alphadot"], "Cl_p": col["Cl_p"],
-                "Cn_p": zero, "CY_p": zero, "Cl_r": zero, "CY_r": col["CN_q"], "Cn_r": col["CM_q"]}
+                "CM_q": mid["CM_q"], "CN_q": mid["CN_q"], "CA_q": zero,
+                "CM_alphadot": mid["CM_alphadot"], "CN_alphadot": mid["CN_alphadot"], "Cl_p": mid["Cl_p"],
+                "Cn_p": zero, "CY_p": zero, "Cl_r": zero, "CY_r": mid["CN_q"], "Cn_r": mid["CM_q"]}
 
     @classmethod
     def from_file(cls, path, geometry) -> "RocketAero":
@@ -186,3 +168,91 @@ class RocketAero:
         if tables["CN"].breakpoints[1][0] != 0.0:
             raise DataFileError(src, "tables.CN.axes.alpha_deg", "total angle of attack starts at 0 deg")
         return cls(tables, np.array(rows), geometry.surface_names, d_ft, src)
+
+
+# Header of a packed RocketAero in idata: offset of its floats (d, then the fin mixing 3 x n_fins, rows roll,
+# pitch, yaw), the descriptors of the (mach, alpha_t) stack (ALPHA_TABLES) and of the mach stack (MACH_TABLES),
+# the number of fins.
+_H_FLOATS, _H_ALPHA, _H_MACH, _H_N_FINS = range(4)
+_T_CN, _T_CA, _T_CA_POWER_OFF, _T_CM = range(len(ALPHA_TABLES))
+(_M_CN_Q, _M_CM_Q, _M_CN_ALPHADOT, _M_CM_ALPHADOT, _M_CL_P, _M_CN_DELTA, _M_CM_DELTA, _M_CL_DELTA, _M_CA_DELTA2,
+ _M_CA_ALPHA_DELTA) = range(len(MACH_TABLES))
+_N_ALPHA_TABLES, _N_MACH_TABLES = len(ALPHA_TABLES), len(MACH_TABLES)
+_B_CX, _B_CY, _B_CZ, _B_CL, _B_CM, _B_CN, _B_CN_ALPHADOT, _B_CM_ALPHADOT, _B_CN_Q, _B_CM_Q, _B_CL_P = range(len(BODY))
+_N_BODY = len(BODY)
+_RAD_PER_DEG, _DEG_PER_RAD = np.pi / 180.0, 180.0 / np.pi      # as np.radians and np.degrees scale
+
+
+@kernel("void(float64[:], int64[:], int64, float64[:], float64[:], float64[:], int64[:], float64[:, :])")
+def rocket_body(fdata, idata, o, ain, fins, body, counts, seen):
+    """Body-axis coefficients about x_ref of one aircraft into ``body`` (the order of ``BODY``), eqs. [RK 2],
+    [RK 12-15]; ``fins`` in deg."""
+    f0, n_fins = idata[o + _H_FLOATS], idata[o + _H_N_FINS]
+    a, b = ain[AI_ALPHA], ain[AI_BETA]
+    u_hat, v_hat, w_hat = np.cos(a) * np.cos(b), np.sin(b), np.sin(a) * np.cos(b)
+    s_hat = np.hypot(v_hat, w_hat)                                    # sin(alpha_t)
+    alpha_t_deg = np.arctan2(s_hat, u_hat) * _DEG_PER_RAD             # [RK 15]
+    t, c = np.empty(_N_ALPHA_TABLES), np.empty(_N_MACH_TABLES)
+    stack_lookup(fdata, idata, idata[o + _H_ALPHA], ain[AI_MACH], alpha_t_deg, 0.0, t, counts, seen)
+    stack_lookup(fdata, idata, idata[o + _H_MACH], ain[AI_MACH], 0.0, 0.0, c, counts, seen)
+    # A burning motor's jet fills the base: power-on axial force.
+    ca = t[_T_CA] if ain[AI_THRUST] > 0.0 else t[_T_CA_POWER_OFF]
+    delta = np.empty(3)                          # delta_r, delta_eta, delta_zeta (rad) from the fins, figure 2
+    for i in range(3):
+        total = 0.0
+        for j in range(n_fins):
+            total += fins[j] * fdata[f0 + 1 + i * n_fins + j]
+        delta[i] = total * _RAD_PER_DEG
+    d_roll, d_pitch, d_yaw = delta[0], delta[1], delta[2]
+    k = fdata[f0] / (2.0 * np.maximum(ain[AI_VT], MIN_SPEED_FPS))
+    p_hat, q_hat, r_hat = ain[AI_P] * k, ain[AI_Q] * k, ain[AI_R] * k
+    # C_N/sin(alpha_t) and C_M/sin(alpha_t) stay finite as alpha_t -> 0 (the slopes).
+    n_ratio = t[_T_CN] / np.maximum(s_hat, _FLOOR)
+    m_ratio = t[_T_CM] / np.maximum(s_hat, _FLOOR)
+    # CA_delta2 is per rad^2 of a pair's deflection (two fins); a roll deflection moves all four.  Each pair
+    # also sees the body's incidence in its own plane (alpha for the pitch pair, -beta for the yaw pair).
+    induced = (c[_M_CA_DELTA2] * (d_pitch * d_pitch + d_yaw * d_yaw + 2.0 * (d_roll * d_roll))
+               + c[_M_CA_ALPHA_DELTA] * (np.arctan2(w_hat, u_hat) * d_pitch + np.arctan2(-v_hat, u_hat) * d_yaw))
+    body[_B_CX] = -(ca + induced)
+    body[_B_CY] = -n_ratio * v_hat + c[_M_CN_DELTA] * d_yaw + c[_M_CN_Q] * r_hat
+    body[_B_CZ] = -n_ratio * w_hat - c[_M_CN_DELTA] * d_pitch - c[_M_CN_Q] * q_hat
+    body[_B_CL] = c[_M_CL_DELTA] * d_roll + c[_M_CL_P] * p_hat                               # [RK 12]
+    body[_B_CM] = m_ratio * w_hat + c[_M_CM_DELTA] * d_pitch + c[_M_CM_Q] * q_hat            # [RK 13], [RK 14]
+    body[_B_CN] = -m_ratio * v_hat + c[_M_CM_DELTA] * d_yaw + c[_M_CM_Q] * r_hat
+    body[_B_CN_ALPHADOT], body[_B_CM_ALPHADOT] = c[_M_CN_ALPHADOT], c[_M_CM_ALPHADOT]
+    body[_B_CN_Q], body[_B_CM_Q], body[_B_CL_P] = c[_M_CN_Q], c[_M_CM_Q], c[_M_CL_P]
+
+
+@kernel("void(float64[:], float64[:], float64[:])")
+def _stability_frame(ain, body, coef):
+    """The core's contract from the body vector: stability-frame coefficients (AeroCoefficients order)."""
+    ca, sa = np.cos(ain[AI_ALPHA]), np.sin(ain[AI_ALPHA])
+    for c in range(N_COEFFICIENTS):
+        coef[c] = 0.0
+    cx, cz, roll, yaw = body[_B_CX], body[_B_CZ], body[_B_CL], body[_B_CN]
+    coef[C_CD] = -(ca * cx + sa * cz)
+    coef[C_CL] = sa * cx - ca * cz
+    coef[C_CY] = body[_B_CY]
+    coef[C_CLROLL] = ca * roll + sa * yaw
+    coef[C_CM] = body[_B_CM]
+    coef[C_CN] = -sa * roll + ca * yaw
+    cn_ad, cm_ad = body[_B_CN_ALPHADOT], body[_B_CM_ALPHADOT]
+    coef[C_CL_ADOT], coef[C_CD_ADOT], coef[C_CM_ADOT] = cn_ad * ca, cn_ad * sa, cm_ad
+    # The yaw plane is the pitch plane turned a quarter turn: beta plays -alpha.
+    coef[C_CY_BDOT], coef[C_CLROLL_BDOT], coef[C_CN_BDOT] = -cn_ad, -sa * cm_ad, -ca * cm_ad
+
+
+@kernel("void(float64[:], int64[:], int64, float64[:], float64[:], boolean, float64[:], int64[:], float64[:, :])")
+def rocket_coefficients(fdata, idata, o, ain, fins, rigid, coef, counts, seen):
+    """Stability-frame coefficients about the ARC (= x_ref) of one aircraft into ``coef``; the rocket is rigid."""
+    body = np.empty(_N_BODY)
+    rocket_body(fdata, idata, o, ain, fins, body, counts, seen)
+    _stability_frame(ain, body, coef)
+
+
+@kernel("void(float64[:], int64[:], int64, float64[:, :], float64[:, :], float64[:, :], float64[:, :], int64[:, :], "
+        "float64[:, :, :])")
+def _rocket_batch(fdata, idata, o, ain, fins, body, coef, counts, seen):
+    for k in range(ain.shape[0]):
+        rocket_body(fdata, idata, o, ain[k], fins[k], body[k], counts[k], seen[k])
+        _stability_frame(ain[k], body[k], coef[k])
