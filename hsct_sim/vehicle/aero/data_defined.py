@@ -24,8 +24,22 @@ from ...core.compiled import kernel
 from ...core.config_io import check_keys
 from ...core.kernel_data import KernelData
 from ...core.tables import DataFileError
-from .coefficients import (AERO_DATA_DEFINED, AI_ALPHA, AI_BETA, AI_P, AI_Q, AI_R, AI_VT, C_CD, C_CY, STEADY,
-                           AeroCoefficients, AeroInputs, AeroModel)
+from .batch import evaluate_coefficients
+from .coefficients import (
+    AERO_DATA_DEFINED,
+    AI_ALPHA,
+    AI_BETA,
+    AI_P,
+    AI_Q,
+    AI_R,
+    AI_VT,
+    C_CD,
+    C_CY,
+    STEADY,
+    AeroCoefficients,
+    AeroInputs,
+    AeroModel,
+)
 from .forces import MIN_SPEED_FPS
 
 _BASE_VARIABLES = ("0", "alpha", "beta", "alpha2", "p", "q", "r")
@@ -68,8 +82,7 @@ class DataDefinedAero(AeroModel):
 
     def coefficients(self, inp: AeroInputs, rigid: bool = True) -> AeroCoefficients:
         """Stability-frame coefficients about the ARC of a batch of aircraft, through :func:`data_defined_coefficients`."""
-        from .kernels import evaluate_coefficients   # the dispatcher imports this module's kernel
-        return evaluate_coefficients(self, inp, rigid)
+        return evaluate_coefficients(self, inp, rigid, data_defined_coefficients)
 
     def pack(self, kd: KernelData) -> int:
         """Write the terms into ``kd``; the header layout is ``_H_*``, the floats' ``_F_*``."""

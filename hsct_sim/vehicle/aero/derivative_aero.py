@@ -40,9 +40,30 @@ from ...core.compiled import kernel
 from ...core.config_io import check_keys, load_yaml, number
 from ...core.kernel_data import KernelData
 from ...core.tables import DataFileError
-from .coefficients import (AERO_LINEAR_DERIVATIVES, AI_ALPHA, AI_BETA, AI_H, AI_P, AI_Q, AI_R, AI_VT, C_CD_ADOT,
-                           C_CL_ADOT, C_CLROLL, C_CLROLL_BDOT, C_CM_ADOT, C_CN, C_CN_BDOT, C_CY_BDOT, N_COEFFICIENTS,
-                           STEADY, AeroCoefficients, AeroInputs, AeroModel)
+from .batch import evaluate_coefficients
+from .coefficients import (
+    AERO_LINEAR_DERIVATIVES,
+    AI_ALPHA,
+    AI_BETA,
+    AI_H,
+    AI_P,
+    AI_Q,
+    AI_R,
+    AI_VT,
+    C_CD_ADOT,
+    C_CL_ADOT,
+    C_CLROLL,
+    C_CLROLL_BDOT,
+    C_CM_ADOT,
+    C_CN,
+    C_CN_BDOT,
+    C_CY_BDOT,
+    N_COEFFICIENTS,
+    STEADY,
+    AeroCoefficients,
+    AeroInputs,
+    AeroModel,
+)
 from .forces import MIN_SPEED_FPS
 
 COEFFICIENTS = ("CL", "CD", "CY", "Cl", "Cm", "Cn")
@@ -75,8 +96,7 @@ class LinearDerivativeAero(AeroModel):
 
     def coefficients(self, inp: AeroInputs, rigid: bool = True) -> AeroCoefficients:
         """Stability-frame coefficients about the ARC of a batch of aircraft, through :func:`linear_coefficients`."""
-        from .kernels import evaluate_coefficients   # the dispatcher imports this module's kernel
-        return evaluate_coefficients(self, inp, rigid)
+        return evaluate_coefficients(self, inp, rigid, linear_coefficients)
 
     def pack(self, kd: KernelData) -> int:
         """Write the derivatives into ``kd``; the header layout is ``_H_*``, the floats' ``_F_*``."""

@@ -36,6 +36,7 @@ from ...core.compiled import kernel
 from ...core.config_io import load_yaml
 from ...core.kernel_data import KernelData, stack_lookup
 from ...core.tables import DataFileError, Table, TableStack
+from .batch import evaluate_coefficients
 from .coefficients import UNSTEADY_LAT, UNSTEADY_LONG, AeroCoefficients, AeroInputs
 
 SURFACES = ("DLE1", "DLE2", "DLE3", "DLE4",
@@ -175,8 +176,7 @@ class RefHAero:
 
     def coefficients(self, inp: AeroInputs, rigid: bool) -> AeroCoefficients:
         """Stability-frame coefficients about the ARC for a batch of aircraft (through :func:`refh_coefficients`)."""
-        from .kernels import evaluate_coefficients  # the dispatcher imports this module's kernel
-        return evaluate_coefficients(self, inp, rigid)
+        return evaluate_coefficients(self, inp, rigid, refh_coefficients)
 
     def pack(self, kd: KernelData) -> int:
         """Write the stacks and the build-up's column maps into ``kd``; the header layout is ``_H_*``."""

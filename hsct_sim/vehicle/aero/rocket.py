@@ -35,9 +35,33 @@ from ...core.compiled import kernel
 from ...core.config_io import check_keys, load_yaml, number, require, require_mapping
 from ...core.kernel_data import KernelData, stack_lookup
 from ...core.tables import DataFileError, Table, TableStack
-from .coefficients import (AERO_ROCKET, AI_ALPHA, AI_BETA, AI_MACH, AI_P, AI_Q, AI_R, AI_THRUST, AI_VT, C_CD,
-                           C_CD_ADOT, C_CL, C_CL_ADOT, C_CLROLL, C_CLROLL_BDOT, C_CM, C_CM_ADOT, C_CN, C_CN_BDOT, C_CY,
-                           C_CY_BDOT, N_COEFFICIENTS, AeroCoefficients, AeroInputs)
+from .batch import aero_input_vectors, evaluate_coefficients, packed
+from .coefficients import (
+    AERO_ROCKET,
+    AI_ALPHA,
+    AI_BETA,
+    AI_MACH,
+    AI_P,
+    AI_Q,
+    AI_R,
+    AI_THRUST,
+    AI_VT,
+    C_CD,
+    C_CD_ADOT,
+    C_CL,
+    C_CL_ADOT,
+    C_CLROLL,
+    C_CLROLL_BDOT,
+    C_CM,
+    C_CM_ADOT,
+    C_CN,
+    C_CN_BDOT,
+    C_CY,
+    C_CY_BDOT,
+    N_COEFFICIENTS,
+    AeroCoefficients,
+    AeroInputs,
+)
 from .forces import MIN_SPEED_FPS
 
 FORMAT = "hsct_sim rocket aero 1"
@@ -74,7 +98,6 @@ class RocketAero:
 
     def _kernel(self, inp: AeroInputs):
         """(batch shape, body vectors (n, len(BODY)), coefficients (n, 21)) through :func:`rocket_body`."""
-        from .kernels import aero_input_vectors, packed   # the dispatcher imports this module's kernels
         kd, offset, fdata, idata = packed(self)
         shape, ain, surfaces = aero_input_vectors(self, inp)
         body, coef = np.empty((ain.shape[0], len(BODY))), np.empty((ain.shape[0], N_COEFFICIENTS))
@@ -91,8 +114,7 @@ class RocketAero:
 
     def coefficients(self, inp: AeroInputs, rigid: bool = True) -> AeroCoefficients:
         """The core's contract: stability-frame coefficients about the ARC (= x_ref); the rocket is rigid."""
-        from .kernels import evaluate_coefficients
-        return evaluate_coefficients(self, inp, rigid)
+        return evaluate_coefficients(self, inp, rigid, rocket_coefficients)
 
     def table1(self, mach, alpha_deg, powered: bool = True, d_alpha_deg: float = 0.5) -> dict:
         """The paper's table 1 in the pitch plane (beta = 0, no deflection), per rad for derivatives.
