@@ -1,21 +1,20 @@
 """The Python API of every aerodynamic model over a batch of aircraft, through the model's own compiled kernel.
 
 ``model.coefficients(AeroInputs, rigid)`` of each model is
-:func:`evaluate_coefficients` with that model's per-aircraft kernel: the batch
-becomes the kernels' vectors (:func:`aero_input_vectors`), the model's data
-are packed once (:func:`packed`), and one compiled loop
-(:func:`coefficients_batch`) calls the kernel for each aircraft.  The kernel is
-passed to the loop as a first-class function, so the loop is compiled once for
-every model and this module needs none of them: the models import it, and the
-dispatcher of the compiled model evaluation
-(:mod:`hsct_sim.vehicle.aero.kernels`) imports the models.
+:func:`evaluate_coefficients` with that model's batch kernel: the batch becomes
+the kernels' vectors (:func:`aero_input_vectors`), the model's data are packed
+once (:func:`packed`), and the model's compiled loop calls its per-aircraft
+kernel for each aircraft.  This module needs none of the models: they import
+it, and the dispatcher of the compiled model evaluation
+(:mod:`hsct_sim.vehicle.aero.kernels`) imports them.  (A single loop taking the
+kernel as a numba first-class function would spare the few lines of loop per
+model, but costs about 150 us per call from Python in resolving the function's
+address.)
 """
 from __future__ import annotations
 
 import numpy as np
-from numba import types
 
-from ...core.compiled import kernel
 from ...core.kernel_data import KernelData
 from .coefficients import (
     AI_ALPHA,
@@ -35,18 +34,12 @@ from .coefficients import (
     AeroInputs,
 )
 
-#: What every model's per-aircraft kernel is: (fdata, idata, offset, ain, surfaces, rigid, coef, counts, seen).
-PER_AIRCRAFT = types.FunctionType(types.void(types.float64[:], types.int64[:], types.int64, types.float64[:],
-                                             types.float64[:], types.boolean, types.float64[:], types.int64[:],
-                                             types.float64[:, :]))
-
-
-@kernel(types.void(PER_AIRCRAFT, types.float64[:], types.int64[:], types.int64, types.float64[:, :],
-                   types.float64[:, :], types.boolean, types.float64[:, :], types.int64[:, :], types.float64[:, :, :]))
-def coefficients_batch(per_aircraft, fdata, idata, o, ain, surfaces, rigid, coef, counts, seen):
-    """``per_aircraft`` for each aircraft (row) of the batch."""
-    for k in range(ain.shape[0]):
-        per_aircraft(fdata, idata, o, ain[k], surfaces[k], rigid, coef[k], counts[k], seen[k])
+#: The signature of every model's per-aircraft kernel: (fdata, idata, offset, ain, surfaces, rigid, coef, counts,
+#: seen), one aircraft; and of its batch kernel, the same over the rows of ain, surfaces, coef, counts and seen.
+PER_AIRCRAFT_SIGNATURE = ("void(float64[:], int64[:], int64, float64[:], float64[:], boolean, float64[:], int64[:], "
+                          "float64[:, :])")
+BATCH_SIGNATURE = ("void(float64[:], int64[:], int64, float64[:, :], float64[:, :], boolean, float64[:, :], "
+                   "int64[:, :], float64[:, :, :])")
 
 
 def packed(model):
@@ -61,31 +54,34 @@ def packed(model):
 
 def aero_input_vectors(model, inp: AeroInputs):
     """``(batch shape, ain (n, N_AERO_INPUTS), surfaces (n, max(n_surfaces, 1)))``: a batch as the kernels take it."""
-    shape = np.broadcast_shapes(*(np.shape(getattr(inp, f)) for f in
-                                  ("mach", "alpha_rad", "beta_rad", "vt_fps", "qbar_psf", "h_ft", "p_rps", "q_rps",
-                                   "r_rps", "weight_lbf")))
-    n = int(np.prod(shape))
-    ain = np.zeros((n, N_AERO_INPUTS))
-    for col, value in ((AI_MACH, inp.mach), (AI_ALPHA, inp.alpha_rad), (AI_BETA, inp.beta_rad), (AI_VT, inp.vt_fps),
-                       (AI_QBAR, inp.qbar_psf), (AI_H, inp.h_ft), (AI_P, inp.p_rps), (AI_Q, inp.q_rps),
-                       (AI_R, inp.r_rps), (AI_WEIGHT, inp.weight_lbf),
-                       (AI_THRUST, 0.0 if inp.thrust_lbf is None else inp.thrust_lbf)):
-        ain[:, col] = np.broadcast_to(value, shape).reshape(-1)
+    columns = ((AI_MACH, inp.mach), (AI_ALPHA, inp.alpha_rad), (AI_BETA, inp.beta_rad), (AI_VT, inp.vt_fps),
+               (AI_QBAR, inp.qbar_psf), (AI_H, inp.h_ft), (AI_P, inp.p_rps), (AI_Q, inp.q_rps), (AI_R, inp.r_rps),
+               (AI_WEIGHT, inp.weight_lbf), (AI_THRUST, 0.0 if inp.thrust_lbf is None else inp.thrust_lbf))
+    shape = np.broadcast(*(value for col, value in columns if col != AI_THRUST)).shape
+    ain = np.empty(shape + (N_AERO_INPUTS,))
+    for col, value in columns:
+        ain[..., col] = value
     n_surf = len(model.surface_names)
-    surfaces = np.zeros((n, max(n_surf, 1)))
+    surfaces = np.zeros(shape + (max(n_surf, 1),))
     if n_surf:
-        surfaces[:, :n_surf] = np.broadcast_to(inp.surfaces_deg, shape + (n_surf,)).reshape(n, n_surf)
-    return shape, ain, surfaces
+        surfaces[..., :n_surf] = inp.surfaces_deg
+    n = ain[..., 0].size
+    return shape, ain.reshape(n, N_AERO_INPUTS), surfaces.reshape(n, surfaces.shape[-1])
 
 
-def evaluate_coefficients(model, inp: AeroInputs, rigid: bool, per_aircraft) -> AeroCoefficients:
-    """``model.coefficients`` for a batch of aircraft (arrays of any common shape), through its kernel
-    ``per_aircraft`` (signature :data:`PER_AIRCRAFT`)."""
+def evaluate_coefficients(model, inp: AeroInputs, rigid: bool, batch) -> AeroCoefficients:
+    """``model.coefficients`` for a batch of aircraft (arrays of any common shape), through its ``batch`` kernel
+    (signature :data:`BATCH_SIGNATURE`)."""
     kd, offset, fdata, idata = packed(model)
     shape, ain, surfaces = aero_input_vectors(model, inp)
     n = ain.shape[0]
     coef = np.empty((n, N_COEFFICIENTS))
     counts, seen = kd.scratch(n)
-    coefficients_batch(per_aircraft, fdata, idata, offset, ain, surfaces, bool(rigid), coef, counts, seen)
+    batch(fdata, idata, offset, ain, surfaces, bool(rigid), coef, counts, seen)
     kd.absorb(counts, seen)
+    return as_coefficients(coef, shape)
+
+
+def as_coefficients(coef, shape) -> AeroCoefficients:
+    """Kernel rows (n, N_COEFFICIENTS) as :class:`AeroCoefficients` of the batch ``shape``."""
     return AeroCoefficients(*(coef[:, k].reshape(shape) for k in range(N_COEFFICIENTS)))

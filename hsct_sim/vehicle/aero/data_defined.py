@@ -24,7 +24,7 @@ from ...core.compiled import kernel
 from ...core.config_io import check_keys
 from ...core.kernel_data import KernelData
 from ...core.tables import DataFileError
-from .batch import evaluate_coefficients
+from .batch import BATCH_SIGNATURE, PER_AIRCRAFT_SIGNATURE, evaluate_coefficients
 from .coefficients import (
     AERO_DATA_DEFINED,
     AI_ALPHA,
@@ -82,7 +82,7 @@ class DataDefinedAero(AeroModel):
 
     def coefficients(self, inp: AeroInputs, rigid: bool = True) -> AeroCoefficients:
         """Stability-frame coefficients about the ARC of a batch of aircraft, through :func:`data_defined_coefficients`."""
-        return evaluate_coefficients(self, inp, rigid, data_defined_coefficients)
+        return evaluate_coefficients(self, inp, rigid, _data_defined_batch)
 
     def pack(self, kd: KernelData) -> int:
         """Write the terms into ``kd``; the header layout is ``_H_*``, the floats' ``_F_*``."""
@@ -115,7 +115,7 @@ _F_TERMS = _F_UNSTEADY + _N_UNSTEADY
 _F_SURF = _F_TERMS + _N_STEADY * _N_VARIABLES
 
 
-@kernel("void(float64[:], int64[:], int64, float64[:], float64[:], boolean, float64[:], int64[:], float64[:, :])")
+@kernel(PER_AIRCRAFT_SIGNATURE)
 def data_defined_coefficients(fdata, idata, o, ain, surfaces, rigid, coef, counts, seen):
     """The sums of the module docstring for one aircraft into ``coef`` (AeroCoefficients order); no tables."""
     f0, n_surf = idata[o + _H_FLOATS], idata[o + _H_N_SURF]
@@ -123,11 +123,10 @@ def data_defined_coefficients(fdata, idata, o, ain, surfaces, rigid, coef, count
     a, b = ain[AI_ALPHA], ain[AI_BETA]
     ca, sa = np.cos(a), np.sin(a)
     two_v = 2.0 * np.maximum(ain[AI_VT], MIN_SPEED_FPS)
-    variables = np.empty(_N_VARIABLES)       # in _BASE_VARIABLES order; rates nondimensional, stability axes
-    variables[0], variables[1], variables[2], variables[3] = 1.0, a, b, a * a
-    variables[4] = (ain[AI_P] * ca + ain[AI_R] * sa) * b_ft / two_v
-    variables[5] = ain[AI_Q] * cbar_ft / two_v
-    variables[6] = (ain[AI_R] * ca - ain[AI_P] * sa) * b_ft / two_v
+    ps = (ain[AI_P] * ca + ain[AI_R] * sa) * b_ft / two_v          # nondimensional rates, stability axes
+    qs = ain[AI_Q] * cbar_ft / two_v
+    rs = (ain[AI_R] * ca - ain[AI_P] * sa) * b_ft / two_v
+    variables = (1.0, a, b, a * a, ps, qs, rs)                        # in _BASE_VARIABLES order
     for c in range(_N_STEADY):
         h = o + _H_TERMS + c * (1 + _N_VARIABLES)
         total = 0.0
@@ -145,3 +144,9 @@ def data_defined_coefficients(fdata, idata, o, ain, surfaces, rigid, coef, count
     coef[C_CD], coef[C_CY] = cd_w * cb + cy_w * sb, cy_w * cb - cd_w * sb
     for k in range(_N_UNSTEADY):
         coef[_N_STEADY + k] = fdata[f0 + _F_UNSTEADY + k]
+
+
+@kernel(BATCH_SIGNATURE)
+def _data_defined_batch(fdata, idata, o, ain, surfaces, rigid, coef, counts, seen):
+    for k in range(ain.shape[0]):
+        data_defined_coefficients(fdata, idata, o, ain[k], surfaces[k], rigid, coef[k], counts[k], seen[k])

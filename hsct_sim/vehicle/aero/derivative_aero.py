@@ -40,7 +40,7 @@ from ...core.compiled import kernel
 from ...core.config_io import check_keys, load_yaml, number
 from ...core.kernel_data import KernelData
 from ...core.tables import DataFileError
-from .batch import evaluate_coefficients
+from .batch import BATCH_SIGNATURE, PER_AIRCRAFT_SIGNATURE, evaluate_coefficients
 from .coefficients import (
     AERO_LINEAR_DERIVATIVES,
     AI_ALPHA,
@@ -96,7 +96,7 @@ class LinearDerivativeAero(AeroModel):
 
     def coefficients(self, inp: AeroInputs, rigid: bool = True) -> AeroCoefficients:
         """Stability-frame coefficients about the ARC of a batch of aircraft, through :func:`linear_coefficients`."""
-        return evaluate_coefficients(self, inp, rigid, linear_coefficients)
+        return evaluate_coefficients(self, inp, rigid, _linear_batch)
 
     def pack(self, kd: KernelData) -> int:
         """Write the derivatives into ``kd``; the header layout is ``_H_*``, the floats' ``_F_*``."""
@@ -181,17 +181,15 @@ _N_STEADY, _N_TERMS = len(STEADY), len(_STEADY_TERMS)
 _F_PER_DEG = _F_STEADY + _N_STEADY * _N_TERMS
 
 
-@kernel("void(float64[:], int64[:], int64, float64[:], float64[:], boolean, float64[:], int64[:], float64[:, :])")
+@kernel(PER_AIRCRAFT_SIGNATURE)
 def linear_coefficients(fdata, idata, o, ain, surfaces, rigid, coef, counts, seen):
     """The TP-2835 linear equation (module docstring) for one aircraft into ``coef`` (AeroCoefficients order)."""
     f0, n_surf = idata[o + _H_FLOATS], idata[o + _H_N_SURF]
     a = ain[AI_ALPHA]
     two_v = 2.0 * np.maximum(ain[AI_VT], MIN_SPEED_FPS)
     kb, kc = fdata[f0 + _F_B] / two_v, fdata[f0 + _F_CBAR] / two_v
-    terms = np.empty(_N_TERMS)           # the values of _STEADY_TERMS
-    terms[0], terms[1], terms[2] = 1.0, ain[AI_H] - fdata[f0 + _F_H0], ain[AI_VT] - fdata[f0 + _F_V0]
-    terms[3], terms[4] = a, ain[AI_BETA]
-    terms[5], terms[6], terms[7] = ain[AI_P] * kb, ain[AI_Q] * kc, ain[AI_R] * kb
+    terms = (1.0, ain[AI_H] - fdata[f0 + _F_H0], ain[AI_VT] - fdata[f0 + _F_V0], a, ain[AI_BETA], ain[AI_P] * kb,
+             ain[AI_Q] * kc, ain[AI_R] * kb)                          # the values of _STEADY_TERMS
     f_surf = f0 + _F_PER_DEG + n_surf
     for c in range(_N_STEADY):
         total = 0.0
@@ -216,3 +214,9 @@ def linear_coefficients(fdata, idata, o, ain, surfaces, rigid, coef, counts, see
     coef[C_CD_ADOT], coef[C_CL_ADOT], coef[C_CM_ADOT] = (fdata[f0 + _F_UNSTEADY], fdata[f0 + _F_UNSTEADY + 1],
                                                          fdata[f0 + _F_UNSTEADY + 2])
     coef[C_CY_BDOT] = fdata[f0 + _F_UNSTEADY + 3]
+
+
+@kernel(BATCH_SIGNATURE)
+def _linear_batch(fdata, idata, o, ain, surfaces, rigid, coef, counts, seen):
+    for k in range(ain.shape[0]):
+        linear_coefficients(fdata, idata, o, ain[k], surfaces[k], rigid, coef[k], counts[k], seen[k])

@@ -36,7 +36,7 @@ from ...core.compiled import kernel
 from ...core.config_io import load_yaml
 from ...core.kernel_data import KernelData, stack_lookup
 from ...core.tables import DataFileError, Table, TableStack
-from .batch import evaluate_coefficients
+from .batch import BATCH_SIGNATURE, evaluate_coefficients
 from .coefficients import UNSTEADY_LAT, UNSTEADY_LONG, AeroCoefficients, AeroInputs
 
 SURFACES = ("DLE1", "DLE2", "DLE3", "DLE4",
@@ -176,7 +176,7 @@ class RefHAero:
 
     def coefficients(self, inp: AeroInputs, rigid: bool) -> AeroCoefficients:
         """Stability-frame coefficients about the ARC for a batch of aircraft (through :func:`refh_coefficients`)."""
-        return evaluate_coefficients(self, inp, rigid, refh_coefficients)
+        return evaluate_coefficients(self, inp, rigid, _refh_batch)
 
     def pack(self, kd: KernelData) -> int:
         """Write the stacks and the build-up's column maps into ``kd``; the header layout is ``_H_*``."""
@@ -262,3 +262,9 @@ def refh_coefficients(fdata, idata, o, ain, defl, rigid, out, counts, seen):
     out[5] = a2[5] * beta + d_sum[5] + a2[8] * p_hat + a2[11] * r_hat
     for j in range(_N_UNSTEADY):
         out[6 + j] = m1[idata[ii + _I_UNSTEADY + j]]
+
+
+@kernel(BATCH_SIGNATURE)
+def _refh_batch(fdata, idata, o, ain, surfaces, rigid, coef, counts, seen):
+    for k in range(ain.shape[0]):
+        refh_coefficients(fdata, idata, o, ain[k], surfaces[k], rigid, coef[k], counts[k], seen[k])

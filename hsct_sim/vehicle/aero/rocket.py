@@ -35,7 +35,7 @@ from ...core.compiled import kernel
 from ...core.config_io import check_keys, load_yaml, number, require, require_mapping
 from ...core.kernel_data import KernelData, stack_lookup
 from ...core.tables import DataFileError, Table, TableStack
-from .batch import aero_input_vectors, evaluate_coefficients, packed
+from .batch import PER_AIRCRAFT_SIGNATURE, aero_input_vectors, as_coefficients, packed
 from .coefficients import (
     AERO_ROCKET,
     AI_ALPHA,
@@ -114,7 +114,8 @@ class RocketAero:
 
     def coefficients(self, inp: AeroInputs, rigid: bool = True) -> AeroCoefficients:
         """The core's contract: stability-frame coefficients about the ARC (= x_ref); the rocket is rigid."""
-        return evaluate_coefficients(self, inp, rigid, rocket_coefficients)
+        shape, _, coef = self._kernel(inp)
+        return as_coefficients(coef, shape)
 
     def table1(self, mach, alpha_deg, powered: bool = True, d_alpha_deg: float = 0.5) -> dict:
         """The paper's table 1 in the pitch plane (beta = 0, no deflection), per rad for derivatives.
@@ -219,13 +220,13 @@ def rocket_body(fdata, idata, o, ain, fins, body, counts, seen):
     stack_lookup(fdata, idata, idata[o + _H_MACH], ain[AI_MACH], 0.0, 0.0, c, counts, seen)
     # A burning motor's jet fills the base: power-on axial force.
     ca = t[_T_CA] if ain[AI_THRUST] > 0.0 else t[_T_CA_POWER_OFF]
-    delta = np.empty(3)                          # delta_r, delta_eta, delta_zeta (rad) from the fins, figure 2
-    for i in range(3):
-        total = 0.0
-        for j in range(n_fins):
-            total += fins[j] * fdata[f0 + 1 + i * n_fins + j]
-        delta[i] = total * _RAD_PER_DEG
-    d_roll, d_pitch, d_yaw = delta[0], delta[1], delta[2]
+    # delta_r, delta_eta, delta_zeta (rad) from the fins (deg) by the mixing rows roll, pitch, yaw: figure 2.
+    d_roll = d_pitch = d_yaw = 0.0
+    for j in range(n_fins):
+        d_roll += fins[j] * fdata[f0 + 1 + j]
+        d_pitch += fins[j] * fdata[f0 + 1 + n_fins + j]
+        d_yaw += fins[j] * fdata[f0 + 1 + 2 * n_fins + j]
+    d_roll, d_pitch, d_yaw = d_roll * _RAD_PER_DEG, d_pitch * _RAD_PER_DEG, d_yaw * _RAD_PER_DEG
     k = fdata[f0] / (2.0 * np.maximum(ain[AI_VT], MIN_SPEED_FPS))
     p_hat, q_hat, r_hat = ain[AI_P] * k, ain[AI_Q] * k, ain[AI_R] * k
     # C_N/sin(alpha_t) and C_M/sin(alpha_t) stay finite as alpha_t -> 0 (the slopes).
@@ -264,7 +265,7 @@ def _stability_frame(ain, body, coef):
     coef[C_CY_BDOT], coef[C_CLROLL_BDOT], coef[C_CN_BDOT] = -cn_ad, -sa * cm_ad, -ca * cm_ad
 
 
-@kernel("void(float64[:], int64[:], int64, float64[:], float64[:], boolean, float64[:], int64[:], float64[:, :])")
+@kernel(PER_AIRCRAFT_SIGNATURE)
 def rocket_coefficients(fdata, idata, o, ain, fins, rigid, coef, counts, seen):
     """Stability-frame coefficients about the ARC (= x_ref) of one aircraft into ``coef``; the rocket is rigid."""
     body = np.empty(_N_BODY)
