@@ -18,34 +18,15 @@ from __future__ import annotations
 import numpy as np
 
 from ...core.compiled import kernel
-from .coefficients import (
-    AERO_DATA_DEFINED,
-    AERO_LINEAR_DERIVATIVES,
-    AERO_REFH,
-    AERO_ROCKET,
-    AI_ALPHA,
-    AI_BETA,
-    AI_H,
-    AI_MACH,
-    AI_P,
-    AI_Q,
-    AI_QBAR,
-    AI_R,
-    AI_THRUST,
-    AI_VT,
-    AI_WEIGHT,
-    N_AERO_INPUTS,
-    N_COEFFICIENTS,
-)
+from .coefficients import AERO_DATA_DEFINED, AERO_LINEAR_DERIVATIVES, AERO_REFH, AERO_ROCKET, N_AERO_INPUTS, N_COEFFICIENTS
 from .data_defined import data_defined_coefficients
 from .derivative_aero import linear_coefficients
 from .refh import refh_coefficients
 from .rocket import rocket_coefficients
 
-# The vector layout of one aircraft is the contract's (coefficients.py); named here too for the model evaluation.
-__all__ = ["AERO_DATA_DEFINED", "AERO_LINEAR_DERIVATIVES", "AERO_REFH", "AERO_ROCKET", "AI_ALPHA", "AI_BETA", "AI_H",
-           "AI_MACH", "AI_P", "AI_Q", "AI_QBAR", "AI_R", "AI_THRUST", "AI_VT", "AI_WEIGHT", "N_AERO_INPUTS",
-           "N_COEFFICIENTS", "aero_coefficients"]
+# The sizes of one aircraft's vectors are the contract's (coefficients.py); named here for the model evaluation.
+__all__ = ["N_AERO_INPUTS", "N_COEFFICIENTS", "aero_coefficients"]
+
 
 @kernel("void(int64, float64[:], int64[:], int64, float64[:], float64[:], boolean, float64[:], int64[:], "
         "float64[:, :])")
