@@ -13,6 +13,8 @@ by its stability derivatives).  Coefficients are named ``<C>_<variable>``:
 
 Forces are defined in wind axes so that a constant drag opposes the relative
 wind at any sideslip; they are returned in the stability frame the core uses.
+The sums are one compiled kernel, :func:`data_defined_coefficients`, one
+aircraft per call, in the order the data give the terms.
 """
 from __future__ import annotations
 

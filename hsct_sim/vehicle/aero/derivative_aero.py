@@ -30,7 +30,8 @@ terms through its generalized formulation E x' = A'x + B'u).  The core's
 contract has no alpha-dot term in CY, Cl, Cn and no beta-dot term in CL, CD,
 Cm; data giving such a term non-zero are refused rather than silently dropped.
 The moments are about the aerodynamic reference point; the core transfers them
-to the CG ([TP2835 App. A]).
+to the CG ([TP2835 App. A]).  The equation is one compiled kernel,
+:func:`linear_coefficients`, one aircraft per call.
 """
 from __future__ import annotations
 

@@ -26,6 +26,10 @@ the core's apparent-mass solution (report eq. [RH 3.31]) through the contract's
 The moments are about x_ref (the ARC of the geometry file); the core moves
 them to the instantaneous CG, which is the ``-C_Nz (x_cm - x_ref)/d`` term of
 [RK 13] with a CG that travels as the propellant burns.
+
+One compiled kernel per aircraft: :func:`rocket_body` (the body-axis
+coefficients, what :meth:`RocketAero.body_coefficients` and the paper's table 1
+show) and :func:`rocket_coefficients` (the same turned into the core's contract).
 """
 from __future__ import annotations
 
