@@ -18,6 +18,7 @@ lowest and highest coordinate seen outside it (``seen``);
 """
 from __future__ import annotations
 
+import numba
 import numpy as np
 
 from .compiled import kernel
@@ -92,43 +93,56 @@ class KernelData:
         return total
 
 
-@kernel("void(float64[:], int64[:], int64, float64, float64, float64, float64[:], int64[:], float64[:, :])")
+@numba.njit(cache=True, nogil=True, inline="always")
+def _locate(fdata, idata, o, d, x, slot, clamp, counts, seen):
+    """Axis ``d``'s cell of coordinate ``x``: (index, fraction, number of breakpoints); counts it if outside."""
+    start, size = idata[o + DESC_FIRST_AXIS + 2 * d], idata[o + DESC_FIRST_AXIS + 2 * d + 1]
+    i = 0
+    while i < size - 2 and fdata[start + i + 1] <= x:
+        i += 1
+    lo, hi = fdata[start + i], fdata[start + i + 1]
+    t = (x - lo) / (hi - lo)
+    if not (0.0 <= t <= 1.0):
+        counts[slot + d] += 1
+        seen[slot + d, 0] = min(seen[slot + d, 0], x)
+        seen[slot + d, 1] = max(seen[slot + d, 1], x)
+        if clamp:
+            t = 0.0 if t < 0.0 else (1.0 if t > 1.0 else t)
+    return i, t, size
+
+
+@kernel("void(float64[:], int64[:], int64, float64, float64, float64, float64[:], int64[:], float64[:, :])",
+        inline=True)
 def stack_lookup(fdata, idata, o, x0, x1, x2, out, counts, seen):
     """Multilinear interpolation of the stack whose descriptor is at ``idata[o]``, at (x0, x1, x2)[:axes].
 
     ``out[:n_tables]`` gets one value per table.  A coordinate outside its axis
     is counted in ``counts[slot + axis]``, widens ``seen[slot + axis]`` (min, max),
     and is held at the edge (``clamp``) or extrapolated along the edge segment.
+    The cells are kept in scalars: a per-call scratch array costs more than the arithmetic.
     """
     n_axes, n_tables, clamp = idata[o + DESC_AXES], idata[o + DESC_TABLES], idata[o + DESC_CLAMP]
     values, slot = idata[o + DESC_VALUES], idata[o + DESC_SLOT]
-    index = np.empty(MAX_AXES, np.int64)
-    frac = np.empty(MAX_AXES)
-    sizes = np.empty(MAX_AXES, np.int64)
-    for d in range(n_axes):
-        x = x0 if d == 0 else (x1 if d == 1 else x2)
-        start, size = idata[o + DESC_FIRST_AXIS + 2 * d], idata[o + DESC_FIRST_AXIS + 2 * d + 1]
-        sizes[d] = size
-        i = 0
-        while i < size - 2 and fdata[start + i + 1] <= x:
-            i += 1
-        lo, hi = fdata[start + i], fdata[start + i + 1]
-        t = (x - lo) / (hi - lo)
-        if not (0.0 <= t <= 1.0):
-            counts[slot + d] += 1
-            seen[slot + d, 0] = min(seen[slot + d, 0], x)
-            seen[slot + d, 1] = max(seen[slot + d, 1], x)
-            if clamp:
-                t = 0.0 if t < 0.0 else (1.0 if t > 1.0 else t)
-        index[d], frac[d] = i, t
+    i0, t0, n0 = _locate(fdata, idata, o, 0, x0, slot, clamp, counts, seen)
+    i1, t1, n1, i2, t2, n2 = 0, 0.0, 1, 0, 0.0, 1
+    if n_axes > 1:
+        i1, t1, n1 = _locate(fdata, idata, o, 1, x1, slot, clamp, counts, seen)
+    if n_axes > 2:
+        i2, t2, n2 = _locate(fdata, idata, o, 2, x2, slot, clamp, counts, seen)
     for c in range(n_tables):
         out[c] = 0.0
     for corner in range(1 << n_axes):
-        weight, flat = 1.0, 0
-        for d in range(n_axes):
-            bit = (corner >> d) & 1
-            weight *= frac[d] if bit else 1.0 - frac[d]
-            flat = flat * sizes[d] + index[d] + bit
+        bit = corner & 1
+        weight = 1.0 * (t0 if bit else 1.0 - t0)
+        flat = i0 + bit
+        if n_axes > 1:
+            bit = (corner >> 1) & 1
+            weight *= t1 if bit else 1.0 - t1
+            flat = flat * n1 + i1 + bit
+        if n_axes > 2:
+            bit = (corner >> 2) & 1
+            weight *= t2 if bit else 1.0 - t2
+            flat = flat * n2 + i2 + bit
         base = values + flat * n_tables
         for c in range(n_tables):
             out[c] += weight * fdata[base + c]
