@@ -119,14 +119,14 @@ class ControllerNode(ConfiguredNode):
     def _wait(self, what, predicate):
         deadline = time.monotonic() + self.timeout_s
         while not predicate():
+            shutdown.SIGNALS.check()        # a stop signal's Stop may have been dropped on its way here
             if time.monotonic() > deadline:
                 raise ControllerError(f"no {what} within {self.timeout_s:g} s: is the dynamics node running "
                                       f"(same ROS_DOMAIN_ID, namespace {self.get_namespace()})?")
             self._exec.spin_once(timeout_sec=0.05)
 
     def _call(self, client, request, what):
-        if not client.wait_for_service(timeout_sec=self.timeout_s):
-            raise ControllerError(f"service {client.srv_name} not available within {self.timeout_s:g} s")
+        self._wait(f"service {client.srv_name}", client.service_is_ready)
         future = client.call_async(request)
         self._wait(f"answer from {what}", future.done)
         return future.result()

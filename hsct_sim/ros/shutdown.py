@@ -9,8 +9,18 @@ without a timeout ("publisher's context is invalid" from the loop, the wake-up l
 
 So the nodes start rclpy with ``SignalHandlerOptions.NO`` and take both signals here:
 
-* during start-up (imports, parameters, an initial trim, waiting for services) a signal raises
-  :class:`Stop` in the main thread: nothing else runs yet, unwinding is the whole clean-up;
+* while the node module is still importing (before :func:`run_node`) a signal ends the process at
+  once (:func:`exit_now`, status 0): nothing is open yet.  Not an exception: Python runs a handler
+  at the main thread's next instruction wherever that is, and inside a callback from C (numba's
+  LLVM object-cache callback, compiling a kernel at import) the exception is dropped ("Exception
+  ignored on calling ctypes callback function").  Measured before: 1 controller start-up in 80
+  went on starting with its stop lost and waited (60 s) for a dynamics node; with the kernels
+  compiled afresh, 1 in 30, and numba failed after the interrupted callback;
+* during the rest of the start-up (parameters, an initial trim, waiting for services) it raises
+  :class:`Stop` in the main thread: unwinding to :func:`run_node` is the whole clean-up.  In case
+  that Stop is dropped too (a finalizer, a callback from C), it is raised again every
+  :data:`REDELIVER_S` until it has arrived (:meth:`StopSignals.disarm`), and the start-up waits
+  poll the event;
 * once running it only sets :attr:`StopSignals.event`; the main thread spins with a short timeout
   (:data:`SPIN_PERIOD_S`) and sees it, then the node joins its own threads, destroys itself and the
   context is shut down last, so nothing ever publishes into a dead context.
@@ -23,23 +33,28 @@ they wait and are handled by ``install()``.
 """
 from __future__ import annotations
 
+import _thread
 import ctypes
 import os
 import signal
 import sys
 import threading
+import time
+import traceback
 
 SPIN_PERIOD_S = 0.1         # wall s: longest a stop signal waits for the main thread to notice it
+REDELIVER_S = 0.05          # wall s: how long a start-up Stop may take to reach run_node before it is raised again
 STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM)
 
 
 class Stop(SystemExit):
     """A stop signal arrived while the node was starting: a SystemExit with status 0, so that even
-    uncaught (a signal during the module's own imports) it ends the process quietly and normally."""
+    uncaught it ends the process quietly and normally."""
 
-    def __init__(self, why: str = ""):
+    def __init__(self, why: str = "", signum=None):
         super().__init__(0)
         self.why = why
+        self.signum = signum        # the signal that raised it; None for one raised otherwise
 
 
 class StopSignals:
@@ -48,13 +63,18 @@ class StopSignals:
     def __init__(self):
         self.event = threading.Event()
         self.raising = True
+        self.importing = True       # until run_node: a signal ends the process at once
         self.signum = None
         self.installed = False
+        self._lock = threading.Lock()
+        self._arrived = False       # a Stop reached run_node (or the node runs): never raise one again
 
     def install(self) -> "StopSignals":
         if not self.installed and threading.current_thread() is threading.main_thread():
             for s in STOP_SIGNALS:
                 signal.signal(s, self._handle)
+            self._python_unraisablehook = sys.unraisablehook
+            sys.unraisablehook = self._unraisable
             self.installed = True
             # A launcher that starts the process with the stop signals blocked (block_stop_signals) closes the
             # interpreter's own start-up window: a signal sent then is pending until now, and handled here.
@@ -64,15 +84,48 @@ class StopSignals:
     def _handle(self, signum, _frame):
         self.signum = signum
         self.event.set()
+        if self.importing:
+            exit_now(0)
         if self.raising:
             self.raising = False        # once: the clean-up that follows is not interrupted again
-            raise Stop(signal.Signals(signum).name)
+            if not self._arrived:
+                threading.Thread(target=self._redeliver, args=(signum,), daemon=True).start()
+            raise Stop(signal.Signals(signum).name, signum)
+
+    def _redeliver(self, signum) -> None:
+        """Raise the Stop again (the signal once more, for the main thread) until it has reached run_node."""
+        while True:
+            time.sleep(REDELIVER_S)
+            with self._lock:
+                if self._arrived:
+                    return
+                self.raising = True
+            _thread.interrupt_main(signum)
+
+    def _unraisable(self, unraisable) -> None:
+        """sys.unraisablehook: a dropped Stop is said in one line (it is raised again), anything else as Python does."""
+        exc = unraisable.exc_value
+        if isinstance(exc, Stop) and exc.signum is not None:
+            print(f"hsct_sim: the {exc.why} stop was dropped ({unraisable.err_msg or 'in a finalizer'}); "
+                  "raising it again", file=sys.stderr, flush=True)
+        else:
+            self._python_unraisablehook(unraisable)
+
+    def disarm(self) -> None:
+        """No Stop is raised from now on (run_node has one, or the node runs)."""
+        with self._lock:
+            self._arrived = True
+            self.raising = False
+
+    def check(self) -> None:
+        """Raise :class:`Stop` if a stop signal came (a start-up wait's poll)."""
+        if self.event.is_set():
+            raise Stop("signal during start-up")
 
     def running(self) -> None:
         """From now on a signal only sets the event (the node's loop polls it)."""
-        self.raising = False
-        if self.event.is_set():
-            raise Stop("signal during start-up")
+        self.disarm()
+        self.check()
 
 
 #: The one handler of this process (a node process runs one main).
@@ -116,12 +169,15 @@ def run_node(make, argv=None, what: str = "node", config_errors: tuple = (ValueE
 
     ``make()`` builds the node (start-up: a signal raises Stop); the node's ``run(signals)`` serves
     until the stop event is set or its work is done and returns the exit status; ``close()`` stops its
-    threads, closes its files and destroys it.  0 on a stop signal at any point, 2 on a configuration
-    error.  Once all that and the ROS context are closed, the process exits at once (:func:`exit_now`).
+    threads, closes its files and destroys it.  0 on a stop signal at any point (also where something
+    failed after it: an interrupted library call may fail before the Stop is raised again), 2 on a
+    configuration error.  Once all that and the ROS context are closed, the process exits at once
+    (:func:`exit_now`), from the ``finally``: a Stop raised again late still ends here.
     """
     import rclpy
     from rclpy.utilities import get_default_context
     signals = install()
+    signals.importing = False
     node = None
     status = 1
     try:
@@ -135,15 +191,28 @@ def run_node(make, argv=None, what: str = "node", config_errors: tuple = (ValueE
             status = node.run(signals)
     except Stop:
         status = 0
+    except Exception:
+        traceback.print_exc()       # exit_now below ends the process before Python could report it
+        status = 1
     finally:
-        signals.raising = False
+        try:
+            signals.disarm()
+        except Stop:                # one raised again just before: it has arrived too
+            signals.disarm()
         try:
             if node is not None:
                 node.close()
+        except Exception:
+            traceback.print_exc()
+            status = status or 1
         finally:
             rclpy.try_shutdown()
             get_default_context().destroy()
-    exit_now(status)
+            if status and signals.event.is_set():
+                print(f"hsct_sim {what}: stopped by {signal.Signals(signals.signum).name}; what failed came after "
+                      "the signal", file=sys.stderr, flush=True)
+                status = 0
+            exit_now(status)
 
 
 def exit_now(status: int) -> None:
