@@ -10,8 +10,11 @@ On a full ROS 2 installation ``ros2 launch hsct_sim hsct_sim.launch.py config:=F
 * the dynamics node alone (a plain scenario name, or ``skip`` the others) runs until Ctrl-C, SIGTERM or
   the time-out and writes nothing; an external controller then drives it;
 * the run is complete when the controller exits 0 (it exits after ``exit_after_s``); the others
-  are then stopped with SIGINT (the recorder writes its files), SIGTERM after a grace period,
-  SIGKILL last;
+  are then stopped with SIGINT (each exits within 2 s; the recorder closes its bag), SIGTERM after
+  a grace period, SIGKILL last;
+* then, with a recorder, the results are written from its closed bag, in this process
+  (:func:`hsct_sim.ros.run_results.write_results`: CSV, PNG, Rerun recording, summary), so that no
+  node's stop waits for them;
 * a node that exits on its own with an error stops the launch (exit status 1) and is named.
 """
 from __future__ import annotations
@@ -35,9 +38,6 @@ READY_LINE = "recorder: ready"    # hsct_sim.ros.recorder_node.READY_LINE (not i
 NODE_MODULES = {"dynamics": "hsct_sim.ros.dynamics_node", "recorder": "hsct_sim.ros.recorder_node",
                 "controller": "hsct_sim.ros.controller_node"}
 START_ORDER = ("dynamics", "recorder", "controller")
-# The recorder writes its files on SIGINT, and with compare_with_library first re-runs the scenario in the
-# library (a 40 s rocket boost at 100 Hz RK4 takes ~20 s): it gets longer before SIGTERM than the others.
-RECORDER_GRACE_S = 120.0
 STOP_ORDER = ("controller", "recorder", "dynamics")
 NAMESPACE = "/hsct"
 
@@ -155,13 +155,12 @@ class Launch:
                     self._say(f"recorder not ready after {self.ready_timeout_s:g} s; starting the controller anyway")
 
     def stop(self, grace_s: float = 15.0) -> None:
-        """SIGINT each running node in stop order, then SIGTERM, then SIGKILL (the recorder: RECORDER_GRACE_S)."""
+        """SIGINT each running node in stop order, then SIGTERM, then SIGKILL."""
         for node in STOP_ORDER:
             proc = self.procs.get(node)
             if proc is None or proc.popen.poll() is not None:
                 continue
-            grace = max(grace_s, RECORDER_GRACE_S) if node == "recorder" else grace_s
-            for sig, wait in ((signal.SIGINT, grace), (signal.SIGTERM, 5.0), (signal.SIGKILL, 5.0)):
+            for sig, wait in ((signal.SIGINT, grace_s), (signal.SIGTERM, 5.0), (signal.SIGKILL, 5.0)):
                 try:
                     proc.popen.send_signal(sig)
                 except ProcessLookupError:
@@ -177,19 +176,48 @@ class Launch:
             if proc.popen.stdout is not None and not (proc.thread and proc.thread.is_alive()):
                 proc.popen.stdout.close()        # the pump has read it to the end
 
-    def _say(self, text):
+    def _say(self, text, who="launch"):
         if self.echo:
             with self._print_lock:
-                print(f"[launch] {text}", flush=True)
+                for line in text.splitlines():
+                    print(f"[{who}] {line}", flush=True)
+
+    def write_results(self, status: int) -> int:
+        """With a recorder: its results from its closed bag (see the module docstring); the launch's status."""
+        if "recorder" not in self.procs:
+            return status
+        from .run_results import write_results
+        params = {**self.sections.get("recorder", {}), **self.overrides.get("recorder", {})}
+        try:
+            self._say(write_results(params), "results")
+        except KeyboardInterrupt:
+            self._say("interrupted: results not written")
+            return 130
+        except Exception as exc:  # the bag is there whatever went wrong here: say so, fail the launch
+            self._say(f"results not written: {type(exc).__name__}: {exc}")
+            return status or 1
+        return status
 
     def run(self) -> int:
         """Start, watch until complete (controller done), failed, timed out or interrupted; stop; status."""
         self._say(f"{self.config}: starting {', '.join(self.nodes)} (ROS_DOMAIN_ID={self.env.get('ROS_DOMAIN_ID', '0')}, "
                   f"discovery {self.env['ROS_AUTOMATIC_DISCOVERY_RANGE']})")
         t0 = time.monotonic()
-        status = 0
         main = threading.current_thread() is threading.main_thread()
         previous = signal.signal(signal.SIGTERM, _raise_interrupt) if main else None   # SIGTERM stops the nodes too
+        try:
+            try:
+                status = self._watch(t0)
+            finally:
+                self.stop()
+            return self.write_results(status)
+        finally:
+            if main:
+                signal.signal(signal.SIGTERM, previous)
+
+    def _watch(self, t0) -> int:
+        """Start the nodes and watch them until complete, failed, timed out or interrupted; the status."""
+        status = 0
         try:
             self.start()
             while True:
@@ -216,10 +244,6 @@ class Launch:
         except KeyboardInterrupt:
             self._say("interrupted: stopping")
             status = 130
-        finally:
-            self.stop()
-            if main:
-                signal.signal(signal.SIGTERM, previous)
         return status
 
 

@@ -1,4 +1,4 @@
-"""The recorder: records every topic in the graph to an MCAP bag (rosbag2 layout), writes results when it stops.
+"""The recorder: records every topic in the graph to an MCAP bag (rosbag2 layout); a stop closes the bag.
 
 It discovers the topics the nodes publish (``/tf``, ``/tf_static``, ``/clock``, odometry, IMUs, commands,
 everything but ROS's own ``/rosout`` and ``/parameter_events``) and subscribes to each as it appears, with
@@ -8,25 +8,21 @@ system clock, as rosbag2 records; header stamps stay simulation time).  Each sam
 topic's messages with the same header stamp (a paused node repeating its state, the run before a reset)
 keep only the last.  With ``foxglove_port`` > 0 it serves the same messages live over the Foxglove
 WebSocket protocol (:class:`hsct_sim.recording.foxglove_live.LiveServer`, on ``foxglove_host``, 127.0.0.1 by
-default).  On shutdown (Ctrl-C / SIGINT from ``hsct-sim launch``) it reads the bag back
-(:func:`hsct_sim.recording.time_histories`, the one message-to-time-history converter) and writes, into
-``out_dir``, ``<scenario>_ros.csv`` (the library's CSV layout), a PNG of the main responses, a Rerun
-recording ``<scenario>_ros.rrd`` and a summary (``hsct-sim run``'s); with ``compare_with_library`` it also
-runs the library's own simulation and reports the largest difference of every state.
+default).  On SIGINT or SIGTERM it takes in what is already on its way, closes the bag and exits 0
+(within the 2 s every node has).  It writes nothing else: ``hsct-sim launch`` then writes the CSV, PNG,
+Rerun recording and summary from the closed bag, in its own process (:mod:`hsct_sim.ros.run_results`);
+so does ``write_results`` for a bag recorded otherwise.
 
-Parameters: ``out_dir`` (results), ``scenario`` (names the outputs and gives the summary, the comparison
-and the bag's metadata; "" to name them ``run``), ``compare_with_library`` (false), ``mcap`` (true: keep
-the bag; false: it is removed once the results are written), ``foxglove_port`` (0: off),
+Parameters: ``out_dir`` (bag and results), ``scenario`` (names the bag and the results, gives the bag's
+metadata, the summary and the comparison; "" to name them ``run``), ``compare_with_library`` (false), ``mcap``
+(true: keep the bag; false: it is removed once the results are written), ``foxglove_port`` (0: off),
 ``foxglove_host`` (127.0.0.1).
 """
 from __future__ import annotations
 
-import shutil
 import sys
 import time
 from pathlib import Path
-
-import numpy as np
 
 from . import environment, shutdown
 
@@ -37,7 +33,7 @@ environment.apply_defaults()
 from rclpy.qos import DurabilityPolicy  # noqa: E402
 from rclpy.serialization import deserialize_message  # noqa: E402
 
-from ..recording.messages import FLIGHT_STATE_SIGNALS  # noqa: E402
+from . import run_results  # noqa: E402
 from .config import ParameterSpec  # noqa: E402
 from .dynamics_node import LATCHED_QOS, STREAM_QOS  # noqa: E402
 from .node_base import ConfiguredNode  # noqa: E402
@@ -46,15 +42,8 @@ from .replay_node import message_class  # noqa: E402
 READY_LINE = "recorder: ready"
 NOT_RECORDED = frozenset({"/rosout", "/parameter_events"})
 DISCOVERY_PERIOD_S = 0.1
-# FlightState fields the reader also returns under their message names (altitude_ft = h, ...): not CSV columns.
-_FIELD_ALIASES = set(FLIGHT_STATE_SIGNALS) - set(FLIGHT_STATE_SIGNALS.values())
-_NOT_OUTPUTS = _FIELD_ALIASES | {"time_s", "gust_u_fps", "gust_v_fps", "gust_w_fps", "real_time_factor"}
 DRAIN_S = 0.5           # wall s at most, after a stop signal, to take in messages already sent
-PARAMETERS = (
-    ParameterSpec("out_dir", "string", "results", "folder of the bag and the files written at the stop"),
-    ParameterSpec("scenario", "string", "", "scenario of the run (summary, comparison, bag metadata); '': none"),
-    ParameterSpec("compare_with_library", "bool", False, "at the stop, also run the library's simulation and compare"),
-    ParameterSpec("mcap", "bool", True, "write the MCAP bag"),
+PARAMETERS = run_results.PARAMETERS + (
     ParameterSpec("foxglove_port", "integer", 0, "serve every topic live over the Foxglove WebSocket protocol on "
                   "this port; 0: no server", 0, 65535),
     ParameterSpec("foxglove_host", "string", "127.0.0.1", "address the Foxglove server binds to"),
@@ -70,19 +59,6 @@ def _stamp_ns(msg):
     return None if t is None else t.sec * 1_000_000_000 + t.nanosec
 
 
-def time_history_of(h: dict, info):
-    """The TimeHistory of a log's named arrays (:func:`hsct_sim.recording.time_histories`) and its VehicleInfo."""
-    from ..sim.simulation import TimeHistory
-    states, inputs = tuple(info.state_names), tuple(info.input_names)
-    n = len(h["time_s"])
-    x = np.column_stack([h[s] for s in states])[:, None, :]
-    u = np.column_stack([h.get(i, np.full(n, np.nan)) for i in inputs])[:, None, :]
-    skip = _NOT_OUTPUTS | set(states) | set(inputs)
-    outputs = {k: np.asarray(v, dtype=float)[:, None] for k, v in h.items() if k not in skip}
-    return TimeHistory(np.asarray(h["time_s"]), x, u, outputs, states, tuple(info.state_units), inputs,
-                       {"source": "ros", "dt_s": info.dt_s})
-
-
 class RecorderNode(ConfiguredNode):
     def __init__(self, **kwargs):
         super().__init__("recorder", **kwargs)
@@ -93,10 +69,6 @@ class RecorderNode(ConfiguredNode):
         p = self.params
         self.out_dir = Path(str(p.get("out_dir", "results")))
         self.scenario_name = str(p.get("scenario", ""))
-        self.stem = Path(self.scenario_name or "run").stem      # names the bag and every result file
-        self.compare = bool(p.get("compare_with_library", False))
-        self.keep_bag = bool(p.get("mcap", True))
-        self.info = None
         self.held = {}              # topic -> (sample ns, receive ns, msgtype, data): the last of its sample
         self.subscribed = {}
         self.bag = self._open_bag()
@@ -122,7 +94,7 @@ class RecorderNode(ConfiguredNode):
             scenario = load_scenario(self.scenario_name)
             metadata = run_metadata(scenario, extra=metadata)
             attachments = [(name, data) for name, data, _ in vehicle_files(scenario.vehicle)]
-        return Recorder(self.out_dir / f"{self.stem}_ros_bag", metadata, attachments, latched_topics=(),
+        return Recorder(run_results.bag_dir(self.out_dir, self.scenario_name), metadata, attachments, latched_topics=(),
                         on_error=lambda m: self.get_logger().error(f"MCAP log: {m}; the simulation goes on"))
 
     def _discover(self):
@@ -163,7 +135,6 @@ class RecorderNode(ConfiguredNode):
         self.bag.write(topic, msgtype, data, received)
 
     def _on_info(self, msg):
-        self.info = msg
         if not self.ready:
             self.ready = True
             # The launcher starts the controller once it reads this line, so nothing is missed.
@@ -175,7 +146,7 @@ class RecorderNode(ConfiguredNode):
             print(READY_LINE, flush=True)
 
     def run(self, signals) -> int:
-        """Record until a stop signal (hsct_sim.ros.shutdown); :meth:`close` writes the files."""
+        """Record until a stop signal (hsct_sim.ros.shutdown); :meth:`close` closes the bag."""
         from rclpy.executors import SingleThreadedExecutor
         signals.running()
         self._exec = SingleThreadedExecutor(context=self.context)
@@ -191,83 +162,19 @@ class RecorderNode(ConfiguredNode):
         return 0
 
     def close(self):
+        """Record the last sample of each topic, close the bag (and the Foxglove server), destroy the node."""
         try:
-            print(self.write(), flush=True)
+            for topic, held in self.held.items():
+                self._record(topic, *held[1:])
+            self.held.clear()
+            if self.live is not None:
+                self.live.close()
+            self.bag.close()
+            print(f"recorder: bag {'closed' if self.bag.ok else 'NOT complete'}: {self.bag.bag_dir}", flush=True)
         finally:
             if self._exec is not None:
                 self._exec.shutdown()
             self.destroy_node()
-
-    def write(self) -> str:
-        for topic, held in self.held.items():
-            self._record(topic, *held[1:])
-        self.held.clear()
-        if self.live is not None:
-            self.live.close()
-        self.bag.close()
-        written = [self.bag.bag_dir] if self.bag.ok and self.keep_bag else []
-        th = self._time_history()
-        if th is None:
-            return "recorder: nothing recorded"
-        self.out_dir.mkdir(parents=True, exist_ok=True)
-        lines = [f"recorder: {len(th.time_s)} steps, t = {th.time_s[0]:g} .. {th.time_s[-1]:g} s"]
-        name = self.stem
-        written.append(self._rerun_recording(name, lines))
-        scenario = None
-        if self.scenario_name:
-            from ..sim.scenario import load_scenario
-            scenario = load_scenario(self.scenario_name)
-            if tuple(scenario.model.input_names) == th.input_names:
-                th.input_units = tuple(scenario.model.input_units)       # the CSV header's units (TAU in %)
-        if not self.keep_bag:
-            shutil.rmtree(self.bag.bag_dir, ignore_errors=True)
-        csv = self.out_dir / f"{name}_ros.csv"
-        th.to_csv(csv, si=scenario is not None and scenario.vehicle.display_units == "SI",
-                  sensor_names=scenario.sensor_names if scenario is not None else ())
-        written.append(csv)
-        runs = {"ros": th}
-        if scenario is not None and self.compare:
-            from ..sim.scenario import run_scenario
-            lib = run_scenario(scenario)
-            n = min(len(lib.time_s), len(th.time_s))
-            if n and np.allclose(lib.time_s[:n], th.time_s[:n]):
-                d = np.abs(lib.states[:n, 0] - th.states[:n, 0])
-                worst = np.argmax(d.max(axis=0))
-                beta_deg = np.degrees(np.abs(lib["beta_rad"][:n, 0] - th["beta_rad"][:n, 0]).max())
-                lines.append(f"compared with the library's own simulation over {n} steps: largest state difference "
-                             f"{d.max():.3g} ({th.state_names[worst]}); beta {beta_deg:.3g} deg")
-                runs["library"] = lib
-            else:
-                lines.append("library comparison skipped: the recorded times do not start where the scenario does")
-        if scenario is not None and all(k in th.outputs for k in ("beta_rad", "nz_g")):
-            from ..report.plotting import plot_responses, responses_for
-            from ..report.summary import summary
-            lines.append(summary(scenario, runs))
-            png = self.out_dir / f"{name}_ros.png"
-            plot_responses(runs, png, f"{scenario.description} (ROS 2 nodes)", **responses_for(scenario, runs))
-            written.append(png)
-        lines.append("wrote:\n" + "\n".join(f"  {p}" for p in written if p is not None))
-        return "\n".join(lines)
-
-    def _time_history(self):
-        """The last run in the bag (after the last reset, paused repeats left out), or None."""
-        if not self.bag.ok or self.info is None:
-            return None
-        from ..recording import time_histories
-        h = time_histories(self.bag.bag_dir)
-        return time_history_of(h, self.info) if len(h.get("time_s", ())) else None
-
-    def _rerun_recording(self, stem, lines):
-        """The bag as a Rerun recording (3D aircraft, flight path, time series), or None with the reason."""
-        rrd = self.out_dir / f"{stem}_ros.rrd"
-        try:
-            from ..recording.rerun_export import log_to_rrd
-            log_to_rrd(self.bag.bag_dir, rrd)
-            return rrd
-        except Exception as exc:  # the viewer file is a convenience: never lose the run over it
-            lines.append(f"Rerun recording not written: {exc}")
-            return None
-
 
 
 def main(argv=None) -> int:

@@ -22,7 +22,6 @@ import time
 
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")      # no BLAS threads in a process that forks
 
-import hsct_sim.recording.rerun_export  # noqa: E402, F401  (the recorder's stop writes one)
 from hsct_sim.ros import controller_node, dynamics_node, recorder_node  # noqa: E402
 
 MAINS = {"dynamics": dynamics_node.main, "controller": controller_node.main, "recorder": recorder_node.main}

@@ -36,10 +36,9 @@ if ROS_MISSING:
 pytestmark = pytest.mark.slow
 
 TRIALS = int(os.environ.get("HSCT_SIGNAL_TRIALS", "20"))
-EXIT_WITHIN_S = 2.0
-# The recorder writes its CSV and Rerun files after closing the bag (the Rerun export of a 100-step bag took
-# 2.9 s at a load of 10 on 2 cores, exits 3 to 10 s): its bag is checked readable, its exit given longer.
-RECORDER_EXIT_WITHIN_S = 15.0
+EXIT_WITHIN_S = 2.0             # every node, every mode (the recorder only closes its bag: hsct-sim launch writes
+                                # the results from it afterwards, hsct_sim.ros.run_results)
+HUNG_AFTER_S = 10.0             # a node not gone by then is killed and reported as hung
 DOMAINS = range(226, 233)        # above the fixtures' blocks (10 .. 225); Fast DDS allows up to 232
 PARALLEL = 3
 READY = {"dynamics": "initial condition", "recorder": "recorder: ready", "client": "trim answered"}
@@ -171,7 +170,7 @@ def _trial(mode: str, i: int, tmp: Path, domains: queue.Queue, rng: random.Rando
         t0 = time.monotonic()
         proc.send_signal(sig)
         try:
-            rc = proc.wait(RECORDER_EXIT_WITHIN_S + 2.0)
+            rc = proc.wait(HUNG_AFTER_S)
         except subprocess.TimeoutExpired:
             proc.kill()
             proc.wait(5)
@@ -196,10 +195,8 @@ def test_every_node_stops_cleanly_on_signals_at_random_moments(tmp_path):
     domains = queue.Queue()
     for d in DOMAINS:
         domains.put(d)
-    # Known open defect (issue 14): a SIGTERM during the controller's start-up hung once in 160 trials; that mode
-    # runs only when asked for (HSCT_SIGNAL_MODES="controller start-up") until it is fixed.
-    wanted = os.environ.get("HSCT_SIGNAL_MODES", "")
-    modes = [m for m in MODES if wanted in m and (wanted or m != "controller start-up")]
+    wanted = os.environ.get("HSCT_SIGNAL_MODES", "")       # e.g. "controller start-up": the modes it names only
+    modes = [m for m in MODES if wanted in m]
     jobs = [(mode, i, random.Random(rng.random())) for i in range(TRIALS) for mode in modes]
     t0 = time.monotonic()
     zygote = Zygote()
@@ -209,10 +206,10 @@ def test_every_node_stops_cleanly_on_signals_at_random_moments(tmp_path):
     finally:
         zygote.close()
     bad = [(mode, sig, rc, round(took, 2), bag, log.read_text()[-1500:]) for mode, sig, rc, took, bag, log in results
-           if rc != 0 or took > (RECORDER_EXIT_WITHIN_S if mode.startswith("recorder") else EXIT_WITHIN_S)
-           or bag is not True]
-    slowest = max(results, key=lambda r: r[3])
-    print(f"{len(results)} trials in {time.monotonic() - t0:.1f} s; slowest exit {slowest[3]:.2f} s ({slowest[0]}, "
-          f"{slowest[1]})")
+           if rc != 0 or took > EXIT_WITHIN_S or bag is not True]
+    print(f"{len(results)} trials in {time.monotonic() - t0:.1f} s; exit after the signal, s (median / slowest):")
+    for mode in modes:
+        took = sorted(r[3] for r in results if r[0] == mode)
+        print(f"  {mode:24s} {took[len(took) // 2]:.2f} / {took[-1]:.2f}")
     assert not bad, (f"{len(bad)} of {len(results)} trials failed: " + "; ".join(str(b[:5]) for b in bad)
                      + "\n\n" + "\n\n".join(b[5] for b in bad[:3]))
