@@ -89,5 +89,8 @@ def test_colcon_build_and_installed_nodes_fly_the_check_case(tmp_path, domain_id
                     procs[node][0].wait(timeout=60)
                 except subprocess.TimeoutExpired:
                     procs[node][0].kill()
-    assert "largest state difference 0 " in text("recorder"), text("recorder")[-2000:]
+    # The recorder's stop closed its bag; the results hsct-sim launch would write from it (this checkout's code):
+    from hsct_sim.ros.run_results import write_results
+    results = write_results({"out_dir": str(out), "scenario": "yaw_doublet", "compare_with_library": True})
+    assert "largest state difference 0 " in results, results + text("recorder")[-2000:]
     assert (out / "yaw_doublet_ros.csv").is_file() and (out / "yaw_doublet_ros_bag" / "metadata.yaml").is_file()
