@@ -10,8 +10,8 @@ keep only the last.  With ``foxglove_port`` > 0 it serves the same messages live
 WebSocket protocol (:class:`hsct_sim.recording.foxglove_live.LiveServer`, on ``foxglove_host``, 127.0.0.1 by
 default).  On SIGINT or SIGTERM it takes in what is already on its way, closes the bag and exits 0
 (within the 2 s every node has).  It writes nothing else: ``hsct-sim launch`` then writes the CSV, PNG,
-Rerun recording and summary from the closed bag, in its own process (:mod:`hsct_sim.ros.run_results`);
-so does ``write_results`` for a bag recorded otherwise.
+Rerun recording and summary from the closed bag, in its own process
+(:func:`hsct_sim.ros.run_results.write_results`, which does the same for a recorder started otherwise).
 
 Parameters: ``out_dir`` (bag and results), ``scenario`` (names the bag and the results, gives the bag's
 metadata, the summary and the comparison; "" to name them ``run``), ``compare_with_library`` (false), ``mcap``
