@@ -30,18 +30,23 @@ if __name__ == "__main__":
     shutdown.install()      # before the heavy imports: a stop signal during start-up is a stop too
 environment.apply_defaults()
 
-from rclpy.qos import DurabilityPolicy  # noqa: E402
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy  # noqa: E402
 from rclpy.serialization import deserialize_message  # noqa: E402
 
 from . import run_results  # noqa: E402
 from .config import ParameterSpec  # noqa: E402
-from .dynamics_node import LATCHED_QOS, STREAM_QOS  # noqa: E402
+from .dynamics_node import LATCHED_QOS  # noqa: E402
 from .node_base import ConfiguredNode  # noqa: E402
 from .replay_node import message_class  # noqa: E402
 
 READY_LINE = "recorder: ready"
 NOT_RECORDED = frozenset({"/rosout", "/parameter_events"})
 DISCOVERY_PERIOD_S = 0.1
+# The recorder takes each message in Python (a deserialization for its stamp, a bag write): on a loaded machine it
+# falls behind a free-running lockstep node by more than the nodes' stream depth (100), and the oldest messages
+# were overwritten in its reader's queue: measured, 708 to 801 of the check case's 801 steps recorded in 4 runs
+# at a load of 5 on 2 cores.  Its own queue holds a whole check case per topic.
+RECORD_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=5000, reliability=ReliabilityPolicy.RELIABLE)
 DRAIN_S = 0.5           # wall s at most, after a stop signal, to take in messages already sent
 PARAMETERS = run_results.PARAMETERS + (
     ParameterSpec("foxglove_port", "integer", 0, "serve every topic live over the Foxglove WebSocket protocol on "
@@ -114,7 +119,7 @@ class RecorderNode(ConfiguredNode):
             if latched:
                 self.bag.latched.add(topic)
             self.subscribed[topic] = self.create_subscription(
-                cls, topic, self._on_message(topic, msgtype, cls), LATCHED_QOS if latched else STREAM_QOS, raw=True)
+                cls, topic, self._on_message(topic, msgtype, cls), LATCHED_QOS if latched else RECORD_QOS, raw=True)
 
     def _on_message(self, topic, msgtype, cls):
         def cb(data):
