@@ -32,14 +32,13 @@ import sys
 import time
 from pathlib import Path
 
-import numpy as np
-
 from . import environment, shutdown
 
 if __name__ == "__main__":
-    shutdown.install()      # before the heavy imports: a stop signal during start-up is a stop too
+    shutdown.install()      # before the heavy imports (numpy too): a stop signal during start-up is a stop too
 environment.apply_defaults()
 
+import numpy as np  # noqa: E402
 from hsct_msgs.msg import FlightState, NamedInputs, SurfaceCommand, ThrottleCommand, VehicleInfo  # noqa: E402
 from hsct_msgs.srv import Reset, Trim  # noqa: E402
 from rclpy.executors import SingleThreadedExecutor  # noqa: E402

@@ -50,14 +50,13 @@ import threading
 import time
 import traceback
 
-import numpy as np
-
 from . import environment, shutdown
 
 if __name__ == "__main__":
-    shutdown.install()      # before the heavy imports: a stop signal during start-up is a stop too
+    shutdown.install()      # before the heavy imports (numpy too): a stop signal during start-up is a stop too
 environment.apply_defaults()
 
+import numpy as np  # noqa: E402
 from geometry_msgs.msg import InertiaStamped  # noqa: E402
 from hsct_msgs.msg import Accelerometers, EngineState, FlightState, NamedInputs, SurfaceCommand, ThrottleCommand, VehicleInfo  # noqa: E402
 from hsct_msgs.srv import Linearize, Reset, SetRealTimeFactor, Step, Trim  # noqa: E402

@@ -15,7 +15,9 @@ So the nodes start rclpy with ``SignalHandlerOptions.NO`` and take both signals 
   LLVM object-cache callback, compiling a kernel at import) the exception is dropped ("Exception
   ignored on calling ctypes callback function").  Measured before: 1 controller start-up in 80
   went on starting with its stop lost and waited (60 s) for a dynamics node; with the kernels
-  compiled afresh, 1 in 30, and numba failed after the interrupted callback;
+  compiled afresh, 1 in 30, and numba failed after the interrupted callback.  Nor does it wait for
+  the main thread: while LLVM compiles a large kernel it stays in C for seconds (ctypes lets the
+  GIL go), so a thread woken by the signal (``signal.set_wakeup_fd``) ends the process;
 * during the rest of the start-up (parameters, an initial trim, waiting for services) it raises
   :class:`Stop` in the main thread: unwinding to :func:`run_node` is the whole clean-up.  In case
   that Stop is dropped too (a finalizer, a callback from C), it is raised again every
@@ -66,6 +68,7 @@ class StopSignals:
         self.importing = True       # until run_node: a signal ends the process at once
         self.signum = None
         self.installed = False
+        self._wakeup_fd = None
         self._lock = threading.Lock()
         self._arrived = False       # a Stop reached run_node (or the node runs): never raise one again
 
@@ -78,8 +81,36 @@ class StopSignals:
             self.installed = True
             # A launcher that starts the process with the stop signals blocked (block_stop_signals) closes the
             # interpreter's own start-up window: a signal sent then is pending until now, and handled here.
+            if self.importing:
+                self._watch_imports()
             signal.pthread_sigmask(signal.SIG_UNBLOCK, STOP_SIGNALS)
         return self
+
+    def _watch_imports(self) -> None:
+        """A thread that ends the process on a stop signal while the module imports, the main thread wherever it is."""
+        read_fd, self._wakeup_fd = os.pipe()
+        os.set_blocking(self._wakeup_fd, False)
+        signal.set_wakeup_fd(self._wakeup_fd)       # Python's C handler writes each signal's number here
+
+        def watch():
+            while self.importing:
+                received = os.read(read_fd, 64)
+                if not received:
+                    break                           # imported(): the write end is closed
+                if self.importing and any(n in STOP_SIGNALS for n in received):
+                    self.signum = received[0]
+                    self.event.set()
+                    exit_now(0)
+            os.close(read_fd)
+        threading.Thread(target=watch, name="stop while importing", daemon=True).start()
+
+    def imported(self) -> None:
+        """The node's modules are imported (run_node starts): a signal is handled in the main thread from now on."""
+        self.importing = False
+        if self._wakeup_fd is not None:
+            signal.set_wakeup_fd(-1)
+            os.close(self._wakeup_fd)
+            self._wakeup_fd = None
 
     def _handle(self, signum, _frame):
         self.signum = signum
@@ -177,7 +208,7 @@ def run_node(make, argv=None, what: str = "node", config_errors: tuple = (ValueE
     import rclpy
     from rclpy.utilities import get_default_context
     signals = install()
-    signals.importing = False
+    signals.imported()
     node = None
     status = 1
     try:
