@@ -28,7 +28,7 @@ So the nodes start rclpy with ``SignalHandlerOptions.NO`` and take both signals 
   context is shut down last, so nothing ever publishes into a dead context.
 
 This module imports no rclpy at module level: a node module installs the handlers before its
-heavy imports (``install()`` at its top), so a signal during the imports is a stop too.  Before
+heavy imports, numpy's too (``install()`` at its top), so a signal during the imports is a stop too.  Before
 that (the interpreter's own start, about 0.1 s) Python's defaults apply, unless the process was
 started with the signals blocked (:func:`block_stop_signals`, as ``hsct-sim launch`` does): then
 they wait and are handled by ``install()``.
