@@ -22,6 +22,9 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
+from hsct_sim.core import state as S  # noqa: E402
+from hsct_sim.core.frames import t_bv  # noqa: E402
+from hsct_sim.core.rigid_body import earth_rate_body  # noqa: E402
 from hsct_sim.core.turbulence import DrydenTurbulence  # noqa: E402
 from hsct_sim.sim.scenario import load_scenario  # noqa: E402
 from hsct_sim.sim.simulation import simulate  # noqa: E402
@@ -30,9 +33,15 @@ from hsct_sim.vehicle.model import AircraftModel  # noqa: E402
 
 def hsct_steps_per_second(n_aircraft: int, sim_seconds: float, rate_hz: float, repeats: int = 3) -> dict:
     sc = load_scenario("yaw_doublet")
-    model = AircraftModel(sc.vehicle, sc.model.mass, sc.model.earth.with_rotation(True), sc.model.options,
-                          sc.model.sensors_bs_bl_wl_in)
-    x0 = np.tile(sc.x0, (n_aircraft, 1))
+    earth = sc.model.earth.with_rotation(True)
+    model = AircraftModel(sc.vehicle, sc.model.mass, earth, sc.model.options, sc.model.sensors_bs_bl_wl_in)
+    # The check case's state is for the Earth at rest; on the rotating Earth the same flight relative to
+    # the air carries the co-rotating atmosphere's velocity and the Earth's rate (inertial states).
+    x = sc.x0.copy()
+    tbv = t_bv(x[S.PHI], x[S.THETA], x[S.PSI])
+    x[S.VEL] += tbv @ np.array([0.0, earth.omega_effective_rps * float(earth.axis_distance_ft(x[S.H], x[S.LAT])), 0.0])
+    x[S.RATES] += earth_rate_body(tbv, np.array(x[S.LAT]), earth.omega_effective_rps)
+    x0 = np.tile(x, (n_aircraft, 1))
     dt = 1.0 / rate_hz
     steps = int(round(sim_seconds * rate_hz))
     walls = []
