@@ -33,7 +33,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .compiled import kernel
+from .compiled import kernel, part
 from .units import FT_M as _FT_M
 from .units import LBF_N as _LBF_N
 from .units import SLUG_KG as _SLUG_KG
@@ -127,7 +127,7 @@ def check_altitude(h):
 _R0_FT = R0_M / _FT_M
 
 
-@kernel("void(float64, float64[:])")
+@part("void(float64, float64[:])")
 def atmosphere_point(h_ft, out):
     """The standard's layer model at one altitude (ft); ``out[:7]`` gets the fields of :class:`Atmosphere` in order.
 
@@ -156,7 +156,7 @@ def atmosphere_point(h_ft, out):
     out[6] = mu_e / rho_e
 
 
-@kernel("void(float64[:], float64[:, :])")
+@kernel("void(float64[:], float64[:, :])", on_first_call=True)
 def _atmosphere_kernel(h_ft, out):
     """:func:`atmosphere_point` at each altitude; ``out`` rows are the fields of :class:`Atmosphere`."""
     point = np.empty(7)

@@ -105,14 +105,15 @@ class _FirstCall:
         return self._compiled(*args)
 
 
-def part(signature: str):
-    """``@part("int64(float64[:], ...)")``: a function only kernels call, compiled into them.
+def part(signature: str, inline: bool = False):
+    """``@part("int64(float64[:], ...)")``: a per-aircraft piece that kernels call, compiled into them.
 
     Not compiled on its own: it costs nothing at import, and each kernel that calls it holds its
-    code.  ``signature`` says what the callers pass (numba types it from them).
+    code.  ``signature`` says what the callers pass (numba types it from them); ``inline`` as for
+    :func:`kernel`.  Called from Python (a test), it compiles for the arguments given.
     """
     def compile_(fn):
-        return numba.njit(cache=True, nogil=True, error_model="numpy")(fn)
+        return numba.njit(cache=True, nogil=True, error_model="numpy", inline="always" if inline else "never")(fn)
     return compile_
 
 

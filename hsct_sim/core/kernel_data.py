@@ -21,7 +21,7 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-from .compiled import kernel
+from .compiled import part
 
 # Stack descriptor layout in idata, from its offset o: then (breakpoint start, size) per axis.
 DESC_AXES, DESC_TABLES, DESC_CLAMP, DESC_VALUES, DESC_SLOT, DESC_FIRST_AXIS = range(6)
@@ -111,7 +111,7 @@ def _locate(fdata, idata, o, d, x, slot, clamp, counts, seen):
     return i, t, size
 
 
-@kernel("void(float64[:], int64[:], int64, float64, float64, float64, float64[:], int64[:], float64[:, :])",
+@part("void(float64[:], int64[:], int64, float64, float64, float64, float64[:], int64[:], float64[:, :])",
         inline=True)
 def stack_lookup(fdata, idata, o, x0, x1, x2, out, counts, seen):
     """Multilinear interpolation of the stack whose descriptor is at ``idata[o]``, at (x0, x1, x2)[:axes].

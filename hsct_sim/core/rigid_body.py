@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .compiled import kernel
+from .compiled import part
 from .earth import Earth
 from .frames import guarded_cos, to_local
 
@@ -27,7 +27,7 @@ def inertial_mass_matrix(mass_slug, inertia_slugft2) -> np.ndarray:
     return m
 
 
-@kernel("void(float64[:, :], float64[:], float64[:])")
+@part("void(float64[:, :], float64[:], float64[:])")
 def solve6(a, b, out):
     """``out`` = a^-1 b for a small dense system, by Gaussian elimination with partial pivoting (as LAPACK's gesv).
 
@@ -60,7 +60,7 @@ def solve6(a, b, out):
         out[i] = s / a[i, i]
 
 
-@kernel("void(float64[:], float64[:], float64, float64[:, :], float64[:], float64[:, :], float64[:, :], float64[:], "
+@part("void(float64[:], float64[:], float64, float64[:, :], float64[:], float64[:, :], float64[:, :], float64[:], "
         "float64[:], float64[:], float64[:, :])")
 def accelerations_one(vel, rates, m, inertia, f_applied, m_inertial, m_apparent, correction, earth, vdot, m_total):
     """{V_dot} = [u_dot v_dot w_dot p_dot q_dot r_dot] of one aircraft from eq. [RH 2.29], and the total [M].

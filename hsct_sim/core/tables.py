@@ -256,7 +256,7 @@ def excursion_lines(report) -> list:
     return lines
 
 
-@kernel("void(float64[:, :], float64[:], int64[:], int64, float64[:, :], int64[:], float64[:, :])")
+@kernel("void(float64[:, :], float64[:], int64[:], int64, float64[:, :], int64[:], float64[:, :])", on_first_call=True)
 def _interpolate(points, fdata, idata, desc, out, counts, seen):
     """:func:`hsct_sim.core.kernel_data.stack_lookup` at each column of ``points`` (3, n): rows of ``out``."""
     for k in range(points.shape[1]):

@@ -47,7 +47,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .compiled import elementwise, kernel
+from .compiled import elementwise, kernel, part
 from .config_io import config_dir, load_yaml
 from .kernel_data import KernelData, stack_lookup
 from .tables import DataFileError, Table, TableStack
@@ -162,7 +162,7 @@ def _zoh_lateral(x):
     return zoh_lateral(float(x))
 
 
-@kernel("void(float64[:], int64[:], int64, float64[:], float64[:, :], float64[:], float64, float64, float64, "
+@part("void(float64[:], int64[:], int64, float64[:], float64[:, :], float64[:], float64, float64, float64, "
         "float64[:], int64[:], float64[:, :])")
 def dryden_step(fdata, idata, o, z_u, s_lat, noise, dt_s, vt_fps, h_ft, gust, counts, seen):
     """One aircraft's Dryden step of ``dt_s`` s at speed ``vt_fps`` and altitude ``h_ft`` (eqs. 7.1-7.2).
@@ -195,7 +195,7 @@ def dryden_step(fdata, idata, o, z_u, s_lat, noise, dt_s, vt_fps, h_ft, gust, co
 
 
 @kernel("void(float64[:], int64[:], int64, float64[:], float64[:, :, :], float64[:, :], float64, float64[:], "
-        "float64[:], float64[:, :], int64[:, :], float64[:, :, :])")
+        "float64[:], float64[:, :], int64[:, :], float64[:, :, :])", on_first_call=True)
 def _dryden_batch(fdata, idata, o, z_u, s_lat, noise, dt_s, vt_fps, h_ft, gusts, counts, seen):
     """:func:`dryden_step` for each aircraft (row) of the arguments."""
     for i in range(z_u.shape[0]):

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..core.compiled import kernel
+from ..core.compiled import kernel, part
 from ..core.config_io import InputWarning, check_keys, has_number, number, require, require_mapping
 from ..core.kernel_data import KernelData
 from ..core.rigid_body import inertial_mass_matrix
@@ -311,7 +311,7 @@ def mass_row(mp: MassProperties) -> list:
             *mp.r_arc_ft, mp.xcg_pmac]
 
 
-@kernel("void(float64[:], int64[:], int64, float64, float64[:])")
+@part("void(float64[:], int64[:], int64, float64, float64[:])")
 def mass_at(fdata, idata, o, propellant_slug, out):
     """Mass properties of one aircraft with ``propellant_slug`` on board into ``out`` (``MS_*``), section 5.2.
 
@@ -357,7 +357,7 @@ def mass_at(fdata, idata, o, propellant_slug, out):
     out[MS_XCG_PMAC] = xcg_pmac
 
 
-@kernel("void(float64[:], int64[:], int64, float64[:], float64[:, :])")
+@kernel("void(float64[:], int64[:], int64, float64[:], float64[:, :])", on_first_call=True)
 def _mass_batch(fdata, idata, o, propellant_slug, out):
     for k in range(propellant_slug.size):
         mass_at(fdata, idata, o, propellant_slug[k], out[k])

@@ -113,7 +113,7 @@ def pack_model(model) -> tuple:
     return (kd,) + kd.finish()
 
 
-@kernel("void(float64, float64, float64, float64[:, :])")
+@part("void(float64, float64, float64, float64[:, :])")
 def t_bv_into(phi, theta, psi, m):
     """[T_BV], local NED to body, eq. [RH 2.2] (yaw psi, pitch theta, roll phi; rad), into ``m`` (3, 3)."""
     cf, sf = np.cos(phi), np.sin(phi)

@@ -22,7 +22,7 @@ from dataclasses import fields
 
 import numpy as np
 
-from ...core.compiled import kernel
+from ...core.compiled import kernel, part
 from ...core.config_io import check_keys
 from ...core.kernel_data import KernelData
 from ...core.tables import DataFileError
@@ -117,7 +117,7 @@ _F_TERMS = _F_UNSTEADY + _N_UNSTEADY
 _F_SURF = _F_TERMS + _N_STEADY * _N_VARIABLES
 
 
-@kernel(PER_AIRCRAFT_SIGNATURE)
+@part(PER_AIRCRAFT_SIGNATURE)
 def data_defined_coefficients(fdata, idata, o, ain, surfaces, rigid, coef, counts, seen):
     """The sums of the module docstring for one aircraft into ``coef`` (AeroCoefficients order); no tables."""
     f0, n_surf = idata[o + _H_FLOATS], idata[o + _H_N_SURF]
@@ -148,7 +148,7 @@ def data_defined_coefficients(fdata, idata, o, ain, surfaces, rigid, coef, count
         coef[_N_STEADY + k] = fdata[f0 + _F_UNSTEADY + k]
 
 
-@kernel(BATCH_SIGNATURE)
+@kernel(BATCH_SIGNATURE, on_first_call=True)
 def _data_defined_batch(fdata, idata, o, ain, surfaces, rigid, coef, counts, seen):
     for k in range(ain.shape[0]):
         data_defined_coefficients(fdata, idata, o, ain[k], surfaces[k], rigid, coef[k], counts[k], seen[k])

@@ -37,7 +37,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...core.compiled import kernel
+from ...core.compiled import kernel, part
 from ...core.config_io import check_keys, load_yaml, number
 from ...core.kernel_data import KernelData
 from ...core.tables import DataFileError
@@ -182,7 +182,7 @@ _N_STEADY, _N_TERMS = len(STEADY), len(_STEADY_TERMS)
 _F_PER_DEG = _F_STEADY + _N_STEADY * _N_TERMS
 
 
-@kernel(PER_AIRCRAFT_SIGNATURE)
+@part(PER_AIRCRAFT_SIGNATURE)
 def linear_coefficients(fdata, idata, o, ain, surfaces, rigid, coef, counts, seen):
     """The TP-2835 linear equation (module docstring) for one aircraft into ``coef`` (AeroCoefficients order)."""
     f0, n_surf = idata[o + _H_FLOATS], idata[o + _H_N_SURF]
@@ -217,7 +217,7 @@ def linear_coefficients(fdata, idata, o, ain, surfaces, rigid, coef, counts, see
     coef[C_CY_BDOT] = fdata[f0 + _F_UNSTEADY + 3]
 
 
-@kernel(BATCH_SIGNATURE)
+@kernel(BATCH_SIGNATURE, on_first_call=True)
 def _linear_batch(fdata, idata, o, ain, surfaces, rigid, coef, counts, seen):
     for k in range(ain.shape[0]):
         linear_coefficients(fdata, idata, o, ain[k], surfaces[k], rigid, coef[k], counts[k], seen[k])

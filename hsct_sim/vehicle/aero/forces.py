@@ -22,7 +22,7 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 
-from ...core.compiled import kernel
+from ...core.compiled import kernel, part
 from ...core.frames import cross
 from .coefficients import AeroCoefficients
 
@@ -109,7 +109,7 @@ def apparent_mass_matrix(c: AeroCoefficients, air: AirData, s_ft2, b_ft, cbar_ft
     return aero_forces_cg(c, air, s_ft2, b_ft, cbar_ft, r_arc_ft)[1]
 
 
-@kernel("void(float64[:], float64[:], float64, float64, float64, float64[:], float64, float64, float64, "
+@part("void(float64[:], float64[:], float64, float64, float64, float64[:], float64, float64, float64, "
         "float64[:], float64[:, :])")
 def aero_forces_one(c, vel_arc, vt_arc, alpha, qbar, r_arc, s_ft2, b_ft, cbar_ft, force, out):
     """One aircraft of :func:`aero_forces_cg`: steady force at the CG into ``force`` (6), [M]_A into ``out`` (6, 6)."""
@@ -174,7 +174,7 @@ def aero_forces_one(c, vel_arc, vt_arc, alpha, qbar, r_arc, s_ft2, b_ft, cbar_ft
 
 
 @kernel("void(float64[:, :], float64[:, :], float64[:], float64[:], float64[:], float64[:, :], "
-        "float64, float64, float64, float64[:, :], float64[:, :, :])")
+        "float64, float64, float64, float64[:, :], float64[:, :, :])", on_first_call=True)
 def _aero_kernel(coef, vel_arc, vt_arc, alpha, qbar, r_arc, s_ft2, b_ft, cbar_ft, force, out):
     for k in range(coef.shape[0]):
         aero_forces_one(coef[k], vel_arc[k], vt_arc[k], alpha[k], qbar[k], r_arc[k], s_ft2, b_ft, cbar_ft, force[k],

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...core.compiled import kernel
+from ...core.compiled import part
 from .coefficients import AERO_DATA_DEFINED, AERO_LINEAR_DERIVATIVES, AERO_REFH, AERO_ROCKET, N_AERO_INPUTS, N_COEFFICIENTS
 from .data_defined import data_defined_coefficients
 from .derivative_aero import linear_coefficients
@@ -28,7 +28,7 @@ from .rocket import rocket_coefficients
 __all__ = ["N_AERO_INPUTS", "N_COEFFICIENTS", "aero_coefficients"]
 
 
-@kernel("void(int64, float64[:], int64[:], int64, float64[:], float64[:], boolean, float64[:], int64[:], "
+@part("void(int64, float64[:], int64[:], int64, float64[:], float64[:], boolean, float64[:], int64[:], "
         "float64[:, :])")
 def aero_coefficients(kind, fdata, idata, o, ain, surfaces, rigid, coef, counts, seen):
     """Stability-frame coefficients about the ARC of one aircraft into ``coef`` (21), by model ``kind``."""

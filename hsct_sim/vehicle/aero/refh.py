@@ -32,7 +32,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...core.compiled import kernel
+from ...core.compiled import kernel, part
 from ...core.config_io import load_yaml
 from ...core.kernel_data import KernelData, stack_lookup
 from ...core.tables import DataFileError, Table, TableStack
@@ -205,7 +205,7 @@ _I_LE = _I_FLEX_COLS + _N_SURF
 _I_TAIL = _I_LE + _N_SURF
 
 
-@kernel("void(float64[:], int64[:], int64, float64[:], float64[:], boolean, float64[:], int64[:], float64[:, :])")
+@part("void(float64[:], int64[:], int64, float64[:], float64[:], boolean, float64[:], int64[:], float64[:, :])")
 def refh_coefficients(fdata, idata, o, ain, defl, rigid, out, counts, seen):
     """The coefficient build-up of one aircraft (module docstring) into ``out``, in AeroCoefficients order.
 
@@ -264,7 +264,7 @@ def refh_coefficients(fdata, idata, o, ain, defl, rigid, out, counts, seen):
         out[6 + j] = m1[idata[ii + _I_UNSTEADY + j]]
 
 
-@kernel(BATCH_SIGNATURE)
+@kernel(BATCH_SIGNATURE, on_first_call=True)
 def _refh_batch(fdata, idata, o, ain, surfaces, rigid, coef, counts, seen):
     for k in range(ain.shape[0]):
         refh_coefficients(fdata, idata, o, ain[k], surfaces[k], rigid, coef[k], counts[k], seen[k])

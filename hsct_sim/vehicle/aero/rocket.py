@@ -35,7 +35,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...core.compiled import kernel
+from ...core.compiled import kernel, part
 from ...core.config_io import check_keys, load_yaml, number, require, require_mapping
 from ...core.kernel_data import KernelData, stack_lookup
 from ...core.tables import DataFileError, Table, TableStack
@@ -210,7 +210,7 @@ _N_BODY = len(BODY)
 _RAD_PER_DEG, _DEG_PER_RAD = np.pi / 180.0, 180.0 / np.pi      # as np.radians and np.degrees scale
 
 
-@kernel("void(float64[:], int64[:], int64, float64[:], float64[:], float64[:], int64[:], float64[:, :])")
+@part("void(float64[:], int64[:], int64, float64[:], float64[:], float64[:], int64[:], float64[:, :])")
 def rocket_body(fdata, idata, o, ain, fins, body, counts, seen):
     """Body-axis coefficients about x_ref of one aircraft into ``body`` (the order of ``BODY``), eqs. [RK 2],
     [RK 12-15]; ``fins`` in deg."""
@@ -250,7 +250,7 @@ def rocket_body(fdata, idata, o, ain, fins, body, counts, seen):
     body[_B_CN_Q], body[_B_CM_Q], body[_B_CL_P] = c[_M_CN_Q], c[_M_CM_Q], c[_M_CL_P]
 
 
-@kernel("void(float64[:], float64[:], float64[:])")
+@part("void(float64[:], float64[:], float64[:])")
 def _stability_frame(ain, body, coef):
     """The core's contract from the body vector: stability-frame coefficients (AeroCoefficients order)."""
     ca, sa = np.cos(ain[AI_ALPHA]), np.sin(ain[AI_ALPHA])
@@ -269,7 +269,7 @@ def _stability_frame(ain, body, coef):
     coef[C_CY_BDOT], coef[C_CLROLL_BDOT], coef[C_CN_BDOT] = -cn_ad, -sa * cm_ad, -ca * cm_ad
 
 
-@kernel(PER_AIRCRAFT_SIGNATURE)
+@part(PER_AIRCRAFT_SIGNATURE)
 def rocket_coefficients(fdata, idata, o, ain, fins, rigid, coef, counts, seen):
     """Stability-frame coefficients about the ARC (= x_ref) of one aircraft into ``coef``; the rocket is rigid."""
     body = np.empty(_N_BODY)
@@ -278,7 +278,7 @@ def rocket_coefficients(fdata, idata, o, ain, fins, rigid, coef, counts, seen):
 
 
 @kernel("void(float64[:], int64[:], int64, float64[:, :], float64[:, :], float64[:, :], float64[:, :], int64[:, :], "
-        "float64[:, :, :])")
+        "float64[:, :, :])", on_first_call=True)
 def _rocket_batch(fdata, idata, o, ain, fins, body, coef, counts, seen):
     for k in range(ain.shape[0]):
         rocket_body(fdata, idata, o, ain[k], fins[k], body[k], counts[k], seen[k])

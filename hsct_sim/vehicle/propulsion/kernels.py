@@ -22,7 +22,7 @@ import math
 import numpy as np
 
 from ...core.atmosphere import atmosphere_point
-from ...core.compiled import kernel
+from ...core.compiled import kernel, part
 from ...core.kernel_data import KernelData, stack_lookup
 
 __all__ = ["ENGINES_NONE", "ENGINES_REFH", "ENGINES_THROTTLE", "ENGINES_ROCKET", "engines_evaluate",
@@ -34,7 +34,7 @@ ENGINES_NONE, ENGINES_REFH, ENGINES_THROTTLE, ENGINES_ROCKET = -1, 0, 1, 2
 PART_EVALUATE, PART_THRUST, PART_FORCES, PART_RATES, PART_FILTERED_PLA = range(5)
 
 
-@kernel("float64(float64, float64, float64)", inline=True)
+@part("float64(float64, float64, float64)", inline=True)
 def clip(x, lo, hi):
     """``np.minimum(np.maximum(x, lo), hi)`` of one value (NaN stays NaN)."""
     y = lo if x < lo else x
@@ -52,7 +52,7 @@ ENG_FLOATS, ENG_LIMITS = 2, 3
 ENG_F_ZERO, ENG_F_POLE, ENG_F_LAG, ENG_F_RATE, ENG_F_PLA_MIN, ENG_F_PLA_MAX, ENG_F_OFF_MAX, ENG_F_OFF_MIN = range(8)
 
 
-@kernel("void(float64[:], int64[:], int64, float64[:], float64[:])", inline=True)
+@part("void(float64[:], int64[:], int64, float64[:], float64[:])", inline=True)
 def pla_forces(fdata, idata, o, thrust, f_arc):
     """Force and moment about the ARC (6) of thrusts (k) along fixed thrust lines (table 4.2; [TP2835 App. B]
     r x F), summed over the engines in order as the NumPy model did."""
@@ -78,7 +78,7 @@ def pla_forces(fdata, idata, o, thrust, f_arc):
             f_arc[i] = 0.0
 
 
-@kernel("void(float64[:], int64[:], int64, float64, float64, boolean, float64[:], int64[:], float64[:, :])",
+@part("void(float64[:], int64[:], int64, float64, float64, boolean, float64[:], int64[:], float64[:, :])",
         inline=True)
 def refh_thrust_limits(fdata, idata, o, h_ft, mach, tlimit, limits, counts, seen):
     """(Tmax, Tmin) (lbf) into ``limits`` (2): the tables over (altitude, Mach) with TLIMIT, else the
@@ -90,7 +90,7 @@ def refh_thrust_limits(fdata, idata, o, h_ft, mach, tlimit, limits, counts, seen
         limits[0], limits[1] = fdata[c + ENG_F_OFF_MAX], fdata[c + ENG_F_OFF_MIN]
 
 
-@kernel("void(float64[:], int64[:], int64, float64[:], float64, float64, boolean, float64[:], int64[:], "
+@part("void(float64[:], int64[:], int64, float64[:], float64, float64, boolean, float64[:], int64[:], "
         "float64[:, :])", inline=True)
 def refh_thrust(fdata, idata, o, states, h_ft, mach, tlimit, thrust, counts, seen):
     """Installed net thrust of each engine (lbf): T = Tmin + (Tmax - Tmin) (PLAf - PLAmin) / span (chapter 4)."""
@@ -109,7 +109,7 @@ def refh_thrust(fdata, idata, o, states, h_ft, mach, tlimit, thrust, counts, see
         thrust[e] = tmin + (tmax - tmin) * (plaf - lo) / span
 
 
-@kernel("void(float64[:], int64[:], int64, float64[:], float64[:], float64[:])", inline=True)
+@part("void(float64[:], int64[:], int64, float64[:], float64[:], float64[:])", inline=True)
 def refh_rates(fdata, idata, o, states, pla_cmd_deg, state_dot):
     """d/dt of the filter states (tll, wb per engine) for the commanded PLA (deg), figure 4.1."""
     c = idata[o + ENG_FLOATS]
@@ -124,7 +124,7 @@ def refh_rates(fdata, idata, o, states, pla_cmd_deg, state_dot):
         state_dot[2 * e + 1] = clip(-a * wb + y, -lim, lim)
 
 
-@kernel("void(float64[:], int64[:], int64, float64[:], float64[:])", inline=True)
+@part("void(float64[:], int64[:], int64, float64[:], float64[:])", inline=True)
 def refh_filtered_pla(fdata, idata, o, states, plaf):
     """Each engine's filtered PLA (deg), PLAf = a wb."""
     lag = fdata[idata[o + ENG_FLOATS] + ENG_F_LAG]
@@ -133,7 +133,7 @@ def refh_filtered_pla(fdata, idata, o, states, plaf):
 
 
 @kernel("void(float64[:], int64[:], int64, float64[:], float64[:], boolean, float64[:, :], int64[:, :], "
-        "float64[:, :, :])")
+        "float64[:, :, :])", on_first_call=True)
 def refh_thrust_limits_batch(fdata, idata, o, h_ft, mach, tlimit, limits, counts, seen):
     """:func:`refh_thrust_limits` of each aircraft, a row of ``limits`` (n, 2) each."""
     for a in range(h_ft.size):
@@ -147,7 +147,7 @@ THR_FLOATS = 2
 THR_F_LAG, THR_F_MIN, THR_F_MAX, THR_F_GAINS = range(4)
 
 
-@kernel("void(float64[:], int64[:], int64, float64[:], float64[:])", inline=True)
+@part("void(float64[:], int64[:], int64, float64[:], float64[:])", inline=True)
 def throttle_thrust(fdata, idata, o, states, thrust):
     """Thrust of each engine (lbf): IFENGN's THRUST(I) = 24000 THR, of the delivered throttle (%) limited."""
     c = idata[o + THR_FLOATS]
@@ -156,7 +156,7 @@ def throttle_thrust(fdata, idata, o, states, thrust):
         thrust[e] = clip(states[e], lo, hi) * fdata[c + THR_F_GAINS + e]
 
 
-@kernel("void(float64[:], int64[:], int64, float64[:], float64[:], float64[:])", inline=True)
+@part("void(float64[:], int64[:], int64, float64[:], float64[:], float64[:])", inline=True)
 def throttle_rates(fdata, idata, o, states, throttle_cmd_pct, state_dot):
     """The delivered throttle's first-order lag toward the limited command (%/s)."""
     c = idata[o + THR_FLOATS]
@@ -165,7 +165,7 @@ def throttle_rates(fdata, idata, o, states, throttle_cmd_pct, state_dot):
         state_dot[e] = (clip(throttle_cmd_pct[e], lo, hi) - states[e]) / lag
 
 
-@kernel("void(float64[:], int64[:], int64, float64[:], float64[:])", inline=True)
+@part("void(float64[:], int64[:], int64, float64[:], float64[:])", inline=True)
 def throttle_filtered_pla(fdata, idata, o, states, plaf):
     """The delivered throttle (%) of each engine, its 'filtered power lever'."""
     for e in range(idata[o + PLA_COUNT]):
@@ -183,7 +183,7 @@ RK_GIMBALLED, RK_FLOATS = 0, 1
 _DEG = np.pi / 180.0             # np.radians' factor
 
 
-@kernel("float64(float64[:], int64[:], int64, float64[:])", inline=True)
+@part("float64(float64[:], int64[:], int64, float64[:])", inline=True)
 def rocket_reference_thrust(fdata, idata, o, states):
     """F_pref = tau/100 F_ref (lbf) while propellant remains, else zero."""
     c = idata[o + RK_FLOATS]
@@ -193,7 +193,7 @@ def rocket_reference_thrust(fdata, idata, o, states):
     return 0.0
 
 
-@kernel("void(float64[:], int64[:], int64, float64[:], float64, float64[:])", inline=True)
+@part("void(float64[:], int64[:], int64, float64[:], float64, float64[:])", inline=True)
 def rocket_thrust(fdata, idata, o, states, h_ft, thrust):
     """Thrust magnitude (lbf), eq. [RK 4]: F_pref + (p_ref - p_a) A_e at the ambient pressure of ``h_ft``;
     zero with the motor off or burnt out."""
@@ -207,7 +207,7 @@ def rocket_thrust(fdata, idata, o, states, h_ft, thrust):
         thrust[0] = 0.0
 
 
-@kernel("void(float64[:], int64[:], int64, float64[:], float64[:], float64[:])", inline=True)
+@part("void(float64[:], int64[:], int64, float64[:], float64[:], float64[:])", inline=True)
 def rocket_rates(fdata, idata, o, states, inputs, state_dot):
     """The command lags toward the limited commands, and the burn dm/dt = -F_pref / I_sp, eq. [RK 10]."""
     c = idata[o + RK_FLOATS]
@@ -220,7 +220,7 @@ def rocket_rates(fdata, idata, o, states, inputs, state_dot):
         state_dot[G2] = (clip(inputs[2], -g, g) - states[G2]) / lag
 
 
-@kernel("void(float64[:], int64[:], int64, float64[:], float64[:], float64[:])", inline=True)
+@part("void(float64[:], int64[:], int64, float64[:], float64[:], float64[:])", inline=True)
 def rocket_forces(fdata, idata, o, thrust, states, f_arc):
     """Thrust force along [cos g2 cos g1, cos g2 sin g1, -sin g2], eq. [RK 3], and its moment r x F about the
     ARC (the L_p, M_p, N_p of [RK 11]), body axes."""
@@ -236,13 +236,13 @@ def rocket_forces(fdata, idata, o, thrust, states, f_arc):
     f_arc[3], f_arc[4], f_arc[5] = ry * fz - rz * fy, rz * fx - rx * fz, rx * fy - ry * fx
 
 
-@kernel("void(float64[:], int64[:], int64, float64[:], float64[:])", inline=True)
+@part("void(float64[:], int64[:], int64, float64[:], float64[:])", inline=True)
 def rocket_filtered_pla(fdata, idata, o, states, plaf):
     """The delivered thrust command tau (%), the motor's analogue of a filtered power lever."""
     plaf[0] = states[TAU]
 
 
-@kernel("void(int64, float64[:], int64[:], int64, float64[:], float64, float64, boolean, float64[:], int64[:], "
+@part("void(int64, float64[:], int64[:], int64, float64[:], float64, float64, boolean, float64[:], int64[:], "
         "float64[:, :])", inline=True)
 def engines_thrust(kind, fdata, idata, o, states, h_ft, mach, tlimit, thrust, counts, seen):
     """Thrust of each engine (lbf) of one aircraft at altitude ``h_ft`` (ft) and Mach; ``tlimit``: TLIMIT."""
@@ -254,7 +254,7 @@ def engines_thrust(kind, fdata, idata, o, states, h_ft, mach, tlimit, thrust, co
         rocket_thrust(fdata, idata, o, states, h_ft, thrust)
 
 
-@kernel("void(int64, float64[:], int64[:], int64, float64[:], float64[:], float64[:])", inline=True)
+@part("void(int64, float64[:], int64[:], int64, float64[:], float64[:], float64[:])", inline=True)
 def engines_forces(kind, fdata, idata, o, thrust, states, f_arc):
     """Force and moment (6) about the ARC, body axes (lbf, ft-lbf), of the engines' thrusts (lbf)."""
     if kind == ENGINES_ROCKET:
@@ -266,7 +266,7 @@ def engines_forces(kind, fdata, idata, o, thrust, states, f_arc):
             f_arc[i] = 0.0
 
 
-@kernel("void(int64, float64[:], int64[:], int64, float64[:], float64[:], float64[:])", inline=True)
+@part("void(int64, float64[:], int64[:], int64, float64[:], float64[:], float64[:])", inline=True)
 def engines_rates(kind, fdata, idata, o, states, inputs, state_dot):
     """d/dt of the engine states of one aircraft at its engine inputs."""
     if kind == ENGINES_REFH:
@@ -277,7 +277,7 @@ def engines_rates(kind, fdata, idata, o, states, inputs, state_dot):
         rocket_rates(fdata, idata, o, states, inputs, state_dot)
 
 
-@kernel("void(int64, float64[:], int64[:], int64, float64[:], float64[:])", inline=True)
+@part("void(int64, float64[:], int64[:], int64, float64[:], float64[:])", inline=True)
 def engines_filtered_pla(kind, fdata, idata, o, states, plaf):
     """Each engine's filtered PLA (deg; the throttle or the motor's thrust command, %)."""
     if kind == ENGINES_REFH:
@@ -288,7 +288,7 @@ def engines_filtered_pla(kind, fdata, idata, o, states, plaf):
         rocket_filtered_pla(fdata, idata, o, states, plaf)
 
 
-@kernel("void(int64, float64[:], int64[:], int64, float64[:], float64[:], float64, float64, boolean, float64[:], "
+@part("void(int64, float64[:], int64[:], int64, float64[:], float64[:], float64, float64, boolean, float64[:], "
         "float64[:], float64[:], float64[:], int64[:], float64[:, :])")
 def engines_evaluate(kind, fdata, idata, o, states, inputs, h_ft, mach, tlimit, thrust, f_arc, state_dot, plaf,
                      counts, seen):
@@ -301,7 +301,8 @@ def engines_evaluate(kind, fdata, idata, o, states, inputs, h_ft, mach, tlimit, 
 
 
 @kernel("void(int64, int64, float64[:], int64[:], int64, float64[:, :], float64[:, :], float64[:], float64[:], "
-        "boolean, float64[:, :], float64[:, :], float64[:, :], float64[:, :], int64[:, :], float64[:, :, :])")
+        "boolean, float64[:, :], float64[:, :], float64[:, :], float64[:, :], int64[:, :], float64[:, :, :])",
+        on_first_call=True)
 def engines_batch(kind, part, fdata, idata, o, states, inputs, h_ft, mach, tlimit, thrust, f_arc, state_dot, plaf,
                   counts, seen):
     """``part`` (PART_*) of every aircraft's engines, one row each; PART_FORCES takes ``thrust`` as given."""
