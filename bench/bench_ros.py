@@ -128,13 +128,15 @@ def free_run(b: Bench, seconds: float) -> dict:
     wall = time.perf_counter() - t0
     t_end = float(re.search(r"t = ([\d.]+)", msg).group(1))
     b.spin(1.0)
-    out = b.stop(rec)
+    b.stop(rec)
     b.stop(proc)
     b.node.destroy_subscription(sub)
-    m = re.search(r"recorder: (\d+) steps", out)
+    from hsct_sim.recording import read_log
+    bag = read_log(next((b.tmp / "rec").glob("*_bag")))
+    recorded = sum(1 for m in bag.messages if m.topic == "/hsct/state")
     published = int(round(t_end / 0.025)) + 1
     return {"wall_s": wall, "sim_s": t_end, "real_time_factor": t_end / wall,
-            "published_steps": published, "recorded_fraction": int(m.group(1)) / published,
+            "published_steps": published, "recorded_fraction": recorded / published,
             "bench_subscriber_fraction": len(set(states)) / published}
 
 
