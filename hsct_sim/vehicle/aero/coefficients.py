@@ -93,9 +93,20 @@ class AeroInputs:
 
 
 class AeroModel(Protocol):
-    """What the equations of motion need of an aerodynamic model (``aero`` of a vehicle file)."""
+    """What the equations of motion need of an aerodynamic model (``aero`` of a vehicle file).
+
+    The compiled model evaluation takes a model as data and a kernel: ``kernel_kind`` (one of ``AERO_*``)
+    names the per-aircraft kernel :func:`hsct_sim.vehicle.aero.kernels.aero_coefficients` runs, and
+    ``pack`` writes the model's numbers into the model's :class:`~hsct_sim.core.kernel_data.KernelData`.
+    A new kind of model is a new kernel and branch there; a model written in Python alone is not
+    evaluated (there is no slow path to fall back on).
+    """
 
     surface_names: tuple
+    kernel_kind: int
+
+    def pack(self, kd) -> int:
+        """Write the model's data into ``kd``; return the offset of its header in ``idata``."""
 
     def coefficients(self, inp: AeroInputs, rigid: bool) -> AeroCoefficients:
         """Stability-frame coefficients about the ARC; ``rigid`` is the report's RIGID flag."""
