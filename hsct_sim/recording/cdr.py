@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import struct
 from dataclasses import dataclass
+from operator import itemgetter
 
 import numpy as np
 
@@ -187,6 +188,49 @@ class Layout:
             view = rows[:, offset:offset + width].view(dtype)
             view[...] = np.asarray(values).reshape(n, count)
         return rows
+
+
+_STRUCT_OF_DTYPE = {_DTYPES[t]: _STRUCT[t] for t in _DTYPES}
+
+
+class RowWriter:
+    """One message at a time (a live publisher's): a Layout's template with the leaves ``paths`` written in
+    place, each contiguous run of them by one ``struct.pack_into``; :meth:`bytes` takes {path: value}
+    (a float or int, or a sequence for an array leaf)."""
+
+    def __init__(self, layout: Layout, paths):
+        self.template = layout.template
+        self.runs = []                   # (format, offset, [paths], array leaf?), then (pack_into, offset, getter)
+        end = -1
+        for path in sorted(paths, key=lambda p: layout.leaves[p][0]):
+            offset, dtype, count = layout.leaves[path]
+            code = _STRUCT_OF_DTYPE[dtype]
+            if count != 1:
+                self.runs.append((f"<{count}{code}", offset, [path], True))
+                end = -1
+                continue
+            if offset == end and not self.runs[-1][3]:
+                fmt, start, run, _ = self.runs[-1]
+                self.runs[-1] = (fmt + code, start, run + [path], False)
+            else:
+                self.runs.append(("<" + code, offset, [path], False))
+            end = offset + struct.calcsize(code)
+        self.runs = [(struct.Struct(fmt).pack_into, offset, _getter(run, array)) for fmt, offset, run, array in self.runs]
+
+    def bytes(self, values: dict) -> bytes:
+        buf = bytearray(self.template)
+        for pack_into, offset, get in self.runs:
+            pack_into(buf, offset, *get(values))
+        return bytes(buf)
+
+
+def _getter(paths, array: bool):
+    """The values of a run's leaves from a {path: value} dict, as the tuple its Struct packs."""
+    if array:
+        return itemgetter(paths[0])
+    if len(paths) == 1:
+        return lambda values, path=paths[0]: (values[path],)
+    return itemgetter(*paths)
 
 
 def encode(types: dict, type_name: str, msg) -> bytes:

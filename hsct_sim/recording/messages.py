@@ -81,11 +81,26 @@ FLIGHT_STATE_SIGNALS = {
 _RIGID_INDEX = {name: i for i, name in enumerate(S.RIGID_NAMES)}
 
 
+def _columns(x, *index) -> list:
+    """States ``index`` of ``x``: floats of one state (n_states,), (n,) columns of rows (n, n_states).  The
+    mappings below take either, so the node's one message and the library's table are the same numbers."""
+    if np.ndim(x) == 1:
+        row = np.asarray(x, dtype=float).tolist()
+        return [row[i] for i in index]
+    x = np.asarray(x, dtype=float)
+    return [x[:, i] for i in index]
+
+
+_FLIGHT_STATE_FROM = [(f, _RIGID_INDEX.get(s), s) for f, s in FLIGHT_STATE_SIGNALS.items()]
+
+
 def flight_state_fields(x, outputs) -> dict:
     """FlightState field -> value(s) of states ``x`` (..., n_states) and model ``outputs`` (same leading shape)."""
+    if np.ndim(x) == 1:
+        row = np.asarray(x, dtype=float).tolist()
+        return {f: row[i] if i is not None else float(outputs[s]) for f, i, s in _FLIGHT_STATE_FROM}
     x = np.asarray(x, dtype=float)
-    return {f: x[..., _RIGID_INDEX[s]] if s in _RIGID_INDEX else np.asarray(outputs[s], dtype=float)
-            for f, s in FLIGHT_STATE_SIGNALS.items()}
+    return {f: x[..., i] if i is not None else np.asarray(outputs[s], dtype=float) for f, i, s in _FLIGHT_STATE_FROM}
 
 
 def _surface_field(input_name: str) -> str:
@@ -108,54 +123,55 @@ def engine_thrust_ranges(model, x, mach) -> tuple:
     return model.engines.thrust_range_lbf(x[:, S.N_RIGID:], x[:, S.H], mach, model.options.tlimit)
 
 
-# ---- the standard messages (REP-103/105, SI), as arrays over rows ------------------------------------------
+# ---- the standard messages (REP-103/105, SI): (n,) columns of rows of states, floats of one state ----------
 def pose_enu(x, lat0: float, lon0: float, radius_ft: float) -> tuple:
-    """(position (n, 3) m of base_link in odom, quaternion (n, 4) x y z w) of states x (n, n_states)."""
-    x = np.atleast_2d(np.asarray(x, dtype=float))
-    pos = np.stack(rep103.odom_position_m(x[:, S.LAT], x[:, S.LON], x[:, S.H], lat0, lon0, radius_ft), axis=-1)
-    return pos, rep103.q_enu_from_flu(x[:, S.PHI], x[:, S.THETA], x[:, S.PSI])
+    """((east, north, up) m of base_link in odom, quaternion (x, y, z, w)) of states x (n, n_states) or (n_states,)."""
+    lat, lon, h, phi, theta, psi = _columns(x, S.LAT, S.LON, S.H, S.PHI, S.THETA, S.PSI)
+    return (rep103.odom_position_m(lat, lon, h, lat0, lon0, radius_ft),
+            rep103.q_enu_from_flu_parts(phi, theta, psi))
 
 
 def odometry_fields(x, outputs, pose) -> dict:
-    """nav_msgs/Odometry leaf path -> (n,): pose in odom; Earth-relative velocity (m/s) and inertial body rates
-    (rad/s) in base_link (FLU) axes."""
-    x = np.atleast_2d(np.asarray(x, dtype=float))
-    pos, q = pose
-    v_ned = np.stack([np.broadcast_to(np.asarray(outputs[k], dtype=float), (len(x),))
-                      for k in ("v_north_fps", "v_east_rel_fps", "v_down_fps")], axis=-1)
-    v_frd = np.matmul(t_bv(x[:, S.PHI], x[:, S.THETA], x[:, S.PSI]), v_ned[:, :, None])[:, :, 0].T
+    """nav_msgs/Odometry leaf path -> value(s): pose in odom; Earth-relative velocity (m/s) and inertial body
+    rates (rad/s) in base_link (FLU) axes."""
+    phi, theta, psi, p, q, r = _columns(x, S.PHI, S.THETA, S.PSI, S.P, S.Q, S.R)
+    pos, quat = pose
+    keys = ("v_north_fps", "v_east_rel_fps", "v_down_fps")
+    if np.ndim(x) == 1:
+        v_ned = np.array([float(outputs[k]) for k in keys])
+    else:
+        v_ned = np.stack([np.broadcast_to(np.asarray(outputs[k], dtype=float), (len(x),)) for k in keys], axis=-1)
+    v_frd = np.matmul(t_bv(phi, theta, psi), v_ned[..., None])[..., 0].T
     lin = rep103.frd_to_flu(v_frd * FT_M)
-    ang = rep103.frd_to_flu(x[:, S.P:S.R + 1].T)
+    ang = rep103.frd_to_flu((p, q, r))
     out = {}
     for k, axis in enumerate("xyz"):
-        out[f"pose.pose.position.{axis}"] = pos[:, k]
+        out[f"pose.pose.position.{axis}"] = pos[k]
         out[f"twist.twist.linear.{axis}"] = lin[k]
         out[f"twist.twist.angular.{axis}"] = ang[k]
     for k, axis in enumerate("xyzw"):
-        out[f"pose.pose.orientation.{axis}"] = q[:, k]
+        out[f"pose.pose.orientation.{axis}"] = quat[k]
     return out
 
 
 def imu_fields(x, outputs, pose, sensor_names) -> list:
-    """[(Imu topic, frame, {leaf path: (n,)})] at the CG (frame base_link) and at each accelerometer sensor:
+    """[(Imu topic, frame, {leaf path: value(s)})] at the CG (frame base_link) and at each accelerometer sensor:
     attitude in odom, body rates (FLU, rad/s), specific force (FLU, m/s^2, the 1 g bias restored: an IMU
     measures it)."""
-    x = np.atleast_2d(np.asarray(x, dtype=float))
-    _, q = pose
-    g = np.asarray(outputs["gravity_fps2"], dtype=float)
-    w = rep103.frd_to_flu(x[:, S.P:S.R + 1].T)
+    w = rep103.frd_to_flu(_columns(x, S.P, S.Q, S.R))
+    _, quat = pose
+    g = outputs["gravity_fps2"]
     specs = [("cg", T.BASE_LINK, "", False)]
     specs += [(n, T.imu_frame(n), f"_s{i + 1}", True) for i, n in enumerate(sensor_names)]
     out = []
     for name, frame, suffix, bias_removed in specs:
-        a = rep103.specific_force_flu_mps2(*(np.asarray(outputs[f"n{ax}{suffix}_g"], dtype=float) for ax in "xyz"),
-                                           g, bias_removed)
+        a = rep103.specific_force_flu_mps2(*(outputs[f"n{ax}{suffix}_g"] for ax in "xyz"), g, bias_removed)
         cols = {}
         for k, axis in enumerate("xyz"):
             cols[f"angular_velocity.{axis}"] = w[k]
-            cols[f"linear_acceleration.{axis}"] = a[k] if np.ndim(a[k]) else np.full(len(x), a[k])
+            cols[f"linear_acceleration.{axis}"] = a[k]
         for k, axis in enumerate("xyzw"):
-            cols[f"orientation.{axis}"] = q[:, k]
+            cols[f"orientation.{axis}"] = quat[k]
         out.append((T.imu_topic(name), frame, cols))
     return out
 
@@ -178,12 +194,13 @@ def mass_fields(outputs) -> dict:
     report's Ixz, eq. 2.10).  They change as propellant burns.
     """
     inertia = SLUG_KG * FT_M ** 2
-    o = {k: np.asarray(outputs[k], dtype=float) for k in _MASS_OUTPUTS}
+    o = {k: outputs[k] for k in _MASS_OUTPUTS}
+    zero = np.zeros_like(o["mass_slug"]) if np.ndim(o["mass_slug"]) else 0.0
     return {"inertia.m": o["mass_slug"] * SLUG_KG, "inertia.com.x": -o["xcg_bs_in"] * IN_M,
             "inertia.com.y": -o["ycg_bl_in"] * IN_M, "inertia.com.z": o["zcg_wl_in"] * IN_M,
             "inertia.ixx": o["ixx_slugft2"] * inertia, "inertia.iyy": o["iyy_slugft2"] * inertia,
             "inertia.izz": o["izz_slugft2"] * inertia, "inertia.ixz": o["ixz_slugft2"] * inertia,
-            "inertia.ixy": np.zeros_like(o["mass_slug"]), "inertia.iyz": np.zeros_like(o["mass_slug"])}
+            "inertia.ixy": zero, "inertia.iyz": zero}
 
 
 _MASS_OUTPUTS = ("mass_slug", "xcg_bs_in", "ycg_bl_in", "zcg_wl_in", "ixx_slugft2", "iyy_slugft2", "izz_slugft2",
@@ -309,19 +326,25 @@ def time_history_tables(th, scenario, aircraft: int = 0, clock: bool = False, co
     pose = pose_enu(x, float(x[0, S.LAT]), float(x[0, S.LON]), float(model.earth.radius_ft)) if n else None
     if n:
         for topic, frame, cols in imu_fields(x, outs, pose, sensors):
-            tables.append(TopicTable(topic, T.IMU_TYPE, {"header": _header(frame)}, dict(stamp, **cols), ns))
+            tables.append(TopicTable(topic, T.IMU_TYPE, {"header": _header(frame)}, dict(stamp, **_full(cols, n)),
+                                     ns))
         tables.append(TopicTable(T.ODOMETRY, T.TYPES[T.ODOMETRY], {"header": _header(T.ODOM), "child_frame_id": T.BASE_LINK},
                                  dict(stamp, **odometry_fields(x, outs, pose)), ns))
         pos, q = pose
         tf = {"transforms": [{"header": _header(T.ODOM), "child_frame_id": T.BASE_LINK}]}
         cols = {f"transforms.0.{k}": v for k, v in stamp.items()}
-        cols.update({f"transforms.0.transform.translation.{a}": pos[:, k] for k, a in enumerate("xyz")})
-        cols.update({f"transforms.0.transform.rotation.{a}": q[:, k] for k, a in enumerate("xyzw")})
+        cols.update({f"transforms.0.transform.translation.{a}": pos[k] for k, a in enumerate("xyz")})
+        cols.update({f"transforms.0.transform.rotation.{a}": q[k] for k, a in enumerate("xyzw")})
         tables.append(TopicTable(T.TF, T.TYPES[T.TF], tf, cols, ns))
 
     if commands:
         tables += _command_tables(th, model, stamp, ns, aircraft)
     return tables
+
+
+def _full(columns: dict, n: int) -> dict:
+    """Each column as n float values (a constant output is one number)."""
+    return {k: np.broadcast_to(np.asarray(v, dtype=float), (n,)) for k, v in columns.items()}
 
 
 def _command_tables(th, model, stamp, ns, aircraft):

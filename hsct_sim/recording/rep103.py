@@ -78,10 +78,17 @@ def matrix_from_quaternion(q) -> np.ndarray:
     ])
 
 
+def _cos_sin(*angles) -> tuple:
+    """(cosines, sines) of the angles: floats of floats (one NumPy call each, the same values as on arrays),
+    arrays of arrays."""
+    if np.ndim(angles[0]) == 0:
+        a = np.array(angles, dtype=float)
+        return np.cos(a).tolist(), np.sin(a).tolist()
+    return [np.cos(a) for a in angles], [np.sin(a) for a in angles]
+
+
 def _q_ned_from_frd_parts(phi, theta, psi) -> tuple:
-    cr, sr = np.cos(phi / 2), np.sin(phi / 2)
-    cp, sp = np.cos(theta / 2), np.sin(theta / 2)
-    cy, sy = np.cos(psi / 2), np.sin(psi / 2)
+    (cr, cp, cy), (sr, sp, sy) = _cos_sin(phi / 2, theta / 2, psi / 2)
     return (sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy, cr * cp * sy - sr * sp * cy,
             cr * cp * cy + sr * sp * sy)
 
@@ -91,23 +98,35 @@ def q_ned_from_frd(phi, theta, psi) -> np.ndarray:
     return np.stack(_q_ned_from_frd_parts(*(np.asarray(a, dtype=float) for a in (phi, theta, psi))), axis=-1)
 
 
-def q_enu_from_flu(phi, theta, psi) -> np.ndarray:
-    """Quaternions (..., 4) (x, y, z, w), w >= 0, of base_link (FLU) in odom (ENU): :func:`r_enu_from_flu` as quaternions.
+_K = float(np.sqrt(0.5))
+
+
+def q_enu_from_flu_parts(phi, theta, psi) -> tuple:
+    """(x, y, z, w), w >= 0, of base_link (FLU) in odom (ENU), each a float of float angles or an array of arrays.
 
     The product Q_ENU_TO_NED q_ned_from_frd Q_FLU_TO_FRD written out: with q_ned_from_frd = (a, b, c, d),
     sqrt(1/2) (-(a + b), b - a, c - d, -(c + d)).
     """
-    a, b, c, d = _q_ned_from_frd_parts(*(np.asarray(v, dtype=float) for v in (phi, theta, psi)))
-    k = np.sqrt(0.5)
-    q = np.stack([-k * (a + b), k * (b - a), k * (c - d), -k * (c + d)], axis=-1)
-    return np.where(q[..., 3:] < 0, -q, q)
+    a, b, c, d = _q_ned_from_frd_parts(phi, theta, psi)
+    q = (-_K * (a + b), _K * (b - a), _K * (c - d), -_K * (c + d))
+    if np.ndim(q[3]) == 0:
+        return tuple(-v for v in q) if q[3] < 0 else q
+    negative = q[3] < 0
+    return tuple(np.where(negative, -v, v) for v in q)
+
+
+def q_enu_from_flu(phi, theta, psi) -> np.ndarray:
+    """Quaternions (..., 4) (x, y, z, w), w >= 0, of base_link (FLU) in odom (ENU): :func:`r_enu_from_flu` as
+    quaternions (:func:`q_enu_from_flu_parts` stacked)."""
+    return np.stack(q_enu_from_flu_parts(*(np.asarray(v, dtype=float) for v in (phi, theta, psi))), axis=-1)
 
 
 def odom_position_m(lat, lon, h_ft, lat0, lon0, radius_ft) -> tuple:
-    """(east, north, up) in metres of the aircraft in ``odom`` (local tangent plane, see module docstring)."""
-    east = (np.asarray(lon) - lon0) * radius_ft * np.cos(lat0)
-    north = (np.asarray(lat) - lat0) * radius_ft
-    return east * FT_M, north * FT_M, np.asarray(h_ft) * FT_M
+    """(east, north, up) in metres of the aircraft in ``odom`` (local tangent plane, see module docstring);
+    floats of floats, arrays of arrays."""
+    east = (lon - lon0) * radius_ft * np.cos(lat0)
+    north = (lat - lat0) * radius_ft
+    return east * FT_M, north * FT_M, h_ft * FT_M
 
 
 def frd_to_flu(v) -> tuple:

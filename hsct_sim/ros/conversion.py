@@ -30,8 +30,10 @@ from sensor_msgs.msg import Imu
 from tf2_msgs.msg import TFMessage
 
 from ..core import state as S
+from ..recording import cdr
 from ..recording import messages as M
 from ..recording import topics as T
+from ..recording.msgdefs import schema_text
 from ..recording.topics import BASE_LINK, ODOM
 
 BASE_LINK_FRD = T.BODY_FRAME
@@ -56,20 +58,6 @@ def time_of(t: Time) -> float:
 
 def doubles(values) -> array.array:
     return array.array("d", np.asarray(values, dtype=float).reshape(-1).tolist())
-
-
-def _fill(msg, fields: dict, row=None) -> None:
-    """Set each leaf path ('a.b.c') of an rclpy message to its value (element ``row`` of it if given), as a float."""
-    parents = {"": msg}
-    for path, value in fields.items():
-        head, _, leaf = path.rpartition(".")
-        obj = parents.get(head)
-        if obj is None:
-            obj = msg
-            for p in head.split("."):
-                obj = getattr(obj, p)
-            parents[head] = obj
-        setattr(obj, leaf, float(value if row is None else value[row]))
 
 
 # SurfaceCommand / ThrottleCommand fields <-> model input names.
@@ -115,8 +103,40 @@ def command_values(msg) -> tuple[list, list]:
     return list(msg.names), list(msg.values_deg)
 
 
+def _stamp_leaves(t_s: float, prefix: str = "header.stamp") -> dict:
+    """{prefix.sec, prefix.nanosec} of a simulation time (s, >= 0), to the nanosecond, as :func:`stamp`."""
+    ns = int(round(float(t_s) * 1e9))
+    sec, nanosec = _STAMP_KEYS.get(prefix) or _STAMP_KEYS.setdefault(prefix, (f"{prefix}.sec", f"{prefix}.nanosec"))
+    return {sec: ns // 1_000_000_000, nanosec: ns % 1_000_000_000}
+
+
+_STAMP_KEYS = {}
+
+
+def _fill(msg, leaves: dict) -> None:
+    """Set each leaf path ('a.b.c', 'sensors.0.nx_g') of an rclpy message to its value."""
+    for path, value in leaves.items():
+        obj = msg
+        *head, leaf = path.split(".")
+        for p in head:
+            obj = obj[int(p)] if p.isdigit() else getattr(obj, p)
+        setattr(obj, leaf, value)
+
+
+def _type_name(cls) -> str:
+    return f"{cls.__module__.split('.')[0]}/msg/{cls.__name__}"
+
+
 class MessageFactory:
-    """Builds every message the dynamics node publishes from the engine's arrays."""
+    """Builds every message the dynamics node publishes from the engine's arrays.
+
+    Each message is a template (its strings and array lengths: frames, names) and the leaves of this step
+    ({leaf path: number}, from :mod:`hsct_sim.recording.messages`).  With ``encoded=True`` a method returns
+    the message's CDR bytes for ``Publisher.publish``: the template is serialized once per topic
+    (:func:`hsct_sim.recording.cdr.layout`) and each step's numbers are written into it
+    (:class:`~hsct_sim.recording.cdr.RowWriter`), the same bytes rclpy would make of the message object
+    (tests/test_ros_layer_pure.py) at a fraction of the cost.  Otherwise it returns the rclpy message.
+    """
 
     def __init__(self, scenario, sensor_names=()):
         self.scenario = scenario
@@ -127,58 +147,102 @@ class MessageFactory:
         n_eng = self.model.engines.count if self.model.engines else 0
         self.engine_names = tuple(self.model.engines.names) if n_eng else ()
         self.n_surfaces = self.model.n_surfaces
+        self.input_names = [str(n) for n in self.model.input_names]
+        self._writers = {}
+        self._engine_keys = [tuple(f"engines.{i}.{f}" for f in ("pla_command_deg", "pla_filtered_deg", "net_thrust_lbf",
+                                                               "thrust_max_lbf", "thrust_min_lbf"))
+                             + (f"pla{i + 1}_filtered_deg", f"thrust{i + 1}_lbf") for i in range(n_eng)]
 
     def set_origin(self, x) -> None:
         """Origin of ``odom``: the latitude and longitude of this state, at sea level."""
         self.lat0, self.lon0 = float(x[S.LAT]), float(x[S.LON])
 
+    def _make(self, cls, setup, leaves: dict, encoded: bool, key=()):
+        """The message ``cls`` with ``setup`` (its template) applied and ``leaves`` filled: an rclpy
+        message, or its CDR bytes (``encoded``; one writer per type and template ``key``)."""
+        if encoded:
+            writer = self._writers.get((cls, key))
+            if writer is not None:
+                return writer.bytes(leaves)
+        msg = cls()
+        setup(msg)
+        _fill(msg, leaves)
+        if not encoded:
+            return msg
+        if len(self._writers) > 64:          # templates that change (status texts): keep the recent ones
+            self._writers.clear()
+        types = cdr.parse_schema(_type_name(cls), schema_text(_type_name(cls)))
+        writer = self._writers[(cls, key)] = cdr.RowWriter(cdr.layout(types, _type_name(cls), msg), leaves)
+        return writer.bytes(leaves)
+
     # ---- hsct_msgs ----------------------------------------------------------------------------
-    def flight_state(self, t, k, x, o, gust, status: dict) -> FlightState:
-        m = stamped(FlightState(), t, BASE_LINK_FRD)
-        m.sim_time_s = float(t)
-        m.step = int(k)
-        for field, value in M.flight_state_fields(x, o).items():
-            setattr(m, field, float(value))
-        m.state_vector = doubles(x)
-        m.gust_u_fps, m.gust_v_fps, m.gust_w_fps = (float(g) for g in gust)
-        for key, value in status.items():
-            setattr(m, key, value)
-        return m
+    _STATUS_TEXTS = ("last_rejection", "status_message")
 
-    def accelerometers(self, t, o) -> Accelerometers:
-        msg = stamped(Accelerometers(), t, BASE_LINK_FRD)
+    def flight_state(self, t, k, x, o, gust, status: dict, encoded: bool = False):
+        leaves = _stamp_leaves(t)
+        leaves["sim_time_s"] = float(t)
+        leaves["step"] = int(k)
+        leaves.update(M.flight_state_fields(x, o))
+        leaves["state_vector"] = np.asarray(x, dtype=float).tolist()
+        leaves["gust_u_fps"], leaves["gust_v_fps"], leaves["gust_w_fps"] = np.asarray(gust, dtype=float).tolist()
+        texts = tuple(str(status.get(n, "")) for n in self._STATUS_TEXTS)
+        leaves.update((n, v) for n, v in status.items() if n not in self._STATUS_TEXTS)
+
+        def setup(m):
+            m.header.frame_id = BASE_LINK_FRD
+            m.last_rejection, m.status_message = texts
+        return self._make(FlightState, setup, leaves, encoded, texts)
+
+    def accelerometers(self, t, o, encoded: bool = False):
+        leaves = _stamp_leaves(t)
         # Where the CG is now (it moves as a rocket burns).
-        msg.cg = AccelerometerReading(name="cg", bs_in=o["xcg_bs_in"], bl_in=o["ycg_bl_in"], wl_in=o["zcg_wl_in"],
-                                      nx_g=o["nx_g"], ny_g=o["ny_g"], nz_g=o["nz_g"], gravity_bias_removed=False)
-        sensors = []
-        for i, name in enumerate(self.sensor_names):
-            loc = self.model.sensors_bs_bl_wl_in[i]
-            sensors.append(AccelerometerReading(
-                name=name, bs_in=float(loc[0]), bl_in=float(loc[1]), wl_in=float(loc[2]),
-                nx_g=o[f"nx_s{i + 1}_g"], ny_g=o[f"ny_s{i + 1}_g"], nz_g=o[f"nz_s{i + 1}_g"], gravity_bias_removed=True))
-        msg.sensors = sensors
-        return msg
+        leaves["cg.bs_in"], leaves["cg.bl_in"], leaves["cg.wl_in"] = o["xcg_bs_in"], o["ycg_bl_in"], o["zcg_wl_in"]
+        for axis in "xyz":
+            leaves[f"cg.n{axis}_g"] = o[f"n{axis}_g"]
+            for i in range(len(self.sensor_names)):
+                leaves[f"sensors.{i}.n{axis}_g"] = o[f"n{axis}_s{i + 1}_g"]
 
-    def engines(self, t, x, u, o) -> EngineState:
-        msg = stamped(EngineState(), t, BASE_LINK_FRD)
-        eng = self.model.engines
-        if eng:
+        def setup(m):
+            m.header.frame_id = BASE_LINK_FRD
+            m.cg = AccelerometerReading(name="cg", gravity_bias_removed=False)
+            locs = self.model.sensors_bs_bl_wl_in
+            m.sensors = [AccelerometerReading(name=name, bs_in=float(locs[i][0]), bl_in=float(locs[i][1]),
+                                              wl_in=float(locs[i][2]), gravity_bias_removed=True)
+                         for i, name in enumerate(self.sensor_names)]
+        return self._make(Accelerometers, setup, leaves, encoded)
+
+    def engines(self, t, x, u, o, encoded: bool = False):
+        leaves = _stamp_leaves(t)
+        if self.engine_names:
             tmax, tmin = M.engine_thrust_ranges(self.model, x[None, :], [o["mach"]])
-            cmd = M.engine_commands(self.model, u)
-            msg.engines = [Engine(name=str(n), pla_command_deg=float(cmd[i]), pla_filtered_deg=o[f"pla{i + 1}_filtered_deg"],
-                                  net_thrust_lbf=o[f"thrust{i + 1}_lbf"], thrust_max_lbf=float(tmax[0, i]),
-                                  thrust_min_lbf=float(tmin[0, i]))
-                           for i, n in enumerate(self.engine_names)]
-        return msg
+            tmax, tmin = tmax[0].tolist(), tmin[0].tolist()
+            cmd = M.engine_commands(self.model, u).tolist()
+            for i, (command, filtered, thrust, high, low, pla, net) in enumerate(self._engine_keys):
+                leaves[command], leaves[filtered] = cmd[i], o[pla]
+                leaves[thrust], leaves[high], leaves[low] = o[net], tmax[i], tmin[i]
 
-    def mass(self, t, o) -> InertiaStamped:
+        def setup(m):
+            m.header.frame_id = BASE_LINK_FRD
+            m.engines = [Engine(name=str(n)) for n in self.engine_names]
+        return self._make(EngineState, setup, leaves, encoded)
+
+    def mass(self, t, o, encoded: bool = False):
         """Mass, CG and inertia now (geometry_msgs/InertiaStamped, SI; see recording.messages.mass_fields)."""
-        msg = stamped(InertiaStamped(), t, T.STATION_FRAME)
-        _fill(msg, M.mass_fields(o))
-        return msg
+        leaves = _stamp_leaves(t)
+        leaves.update(M.mass_fields(o))
 
-    def applied(self, t, u) -> NamedInputs:
-        return named_inputs(t, self.model.input_names, u)
+        def setup(m):
+            m.header.frame_id = T.STATION_FRAME
+        return self._make(InertiaStamped, setup, leaves, encoded)
+
+    def applied(self, t, u, encoded: bool = False):
+        """The inputs integrated from t on (NamedInputs, each in its unit)."""
+        leaves = _stamp_leaves(t)
+        leaves["values_deg"] = np.asarray(u, dtype=float).tolist()
+
+        def setup(m):
+            m.names = self.input_names
+        return self._make(NamedInputs, setup, leaves, encoded)
 
     def vehicle_info(self, t, lockstep: bool, o: dict | None = None) -> VehicleInfo:
         """The vehicle and run; weight and CG those of the outputs ``o`` of the current state if given
@@ -203,33 +267,38 @@ class MessageFactory:
 
     # ---- standard messages (REP-103/105, SI) --------------------------------------------------------
     def _pose(self, x):
-        return M.pose_enu(np.asarray(x)[None, :], self.lat0, self.lon0, self.radius_ft)
+        return M.pose_enu(x, self.lat0, self.lon0, self.radius_ft)
 
-    def odometry(self, t, x, o, pose=None) -> Odometry:
-        msg = stamped(Odometry(), t, ODOM)
-        msg.child_frame_id = BASE_LINK
-        _fill(msg, M.odometry_fields(np.asarray(x)[None, :], o, pose or self._pose(x)), 0)
-        return msg
+    def odometry(self, t, x, o, pose=None, encoded: bool = False):
+        leaves = _stamp_leaves(t)
+        leaves.update(M.odometry_fields(x, o, pose or self._pose(x)))
 
-    def imus(self, t, x, o, pose=None) -> list:
+        def setup(m):
+            m.header.frame_id, m.child_frame_id = ODOM, BASE_LINK
+        return self._make(Odometry, setup, leaves, encoded)
+
+    def imus(self, t, x, o, pose=None, encoded: bool = False) -> list:
         """sensor_msgs/Imu at the CG (frame base_link) and at each sensor (frame <name>_imu_link)."""
+        stamp_leaves = _stamp_leaves(t)
         out = []
-        for _, frame, cols in M.imu_fields(np.asarray(x)[None, :], o, pose or self._pose(x),
-                                           self.sensor_names):
-            m = stamped(Imu(), t, frame)
-            _fill(m, cols, 0)
-            out.append(m)
+        for _, frame, cols in M.imu_fields(x, o, pose or self._pose(x), self.sensor_names):
+            def setup(m, frame=frame):
+                m.header.frame_id = frame
+            out.append(self._make(Imu, setup, dict(stamp_leaves, **cols), encoded, frame))
         return out
 
-    def tf(self, t, x, pose=None) -> TFMessage:
+    def tf(self, t, x, pose=None, encoded: bool = False):
         pos, q = pose or self._pose(x)
-        ts = stamped(TransformStamped(), t, ODOM)
-        ts.child_frame_id = BASE_LINK
-        tr = ts.transform.translation
-        tr.x, tr.y, tr.z = (float(c) for c in pos[0])
-        r = ts.transform.rotation
-        r.x, r.y, r.z, r.w = (float(c) for c in q[0])
-        return TFMessage(transforms=[ts])
+        leaves = _stamp_leaves(t, "transforms.0.header.stamp")
+        for axis, v in zip("xyz", pos):
+            leaves[f"transforms.0.transform.translation.{axis}"] = float(v)
+        for axis, v in zip("xyzw", q):
+            leaves[f"transforms.0.transform.rotation.{axis}"] = float(v)
+
+        def setup(m):
+            m.transforms = [TransformStamped(child_frame_id=BASE_LINK)]
+            m.transforms[0].header.frame_id = ODOM
+        return self._make(TFMessage, setup, leaves, encoded)
 
     def static_tf(self, t) -> TFMessage:
         """odom -> odom_ned, base_link -> base_link_frd, base_link -> <sensor>_imu_link."""
@@ -243,8 +312,7 @@ class MessageFactory:
             out.append(ts)
         return TFMessage(transforms=out)
 
-    @staticmethod
-    def clock(t) -> Clock:
-        return Clock(clock=stamp(t))
+    def clock(self, t, encoded: bool = False):
+        return self._make(Clock, lambda m: None, _stamp_leaves(t, "clock"), encoded)
 
 

@@ -407,28 +407,30 @@ class DynamicsNode(ConfiguredNode):
             if part != "all" and (name in post) == (part == "pre"):
                 return False
             return force or k % every[name] == 0
+        # Each message as its CDR bytes (MessageFactory's encoded form: the same message, without building
+        # the rclpy object and converting it, most of a step's cost otherwise).
         if due("clock"):
-            self.pub_clock.publish(f.clock(t))
+            self.pub_clock.publish(f.clock(t, encoded=True))
         if due("state"):
-            self.pub_state.publish(f.flight_state(t, k, x, o, e.gust[0], self._status()))
+            self.pub_state.publish(f.flight_state(t, k, x, o, e.gust[0], self._status(), encoded=True))
         if due("accelerometers"):
-            self.pub_accel.publish(f.accelerometers(t, o))
+            self.pub_accel.publish(f.accelerometers(t, o, encoded=True))
         if due("engines"):
-            self.pub_engines.publish(f.engines(t, x, u, o))
+            self.pub_engines.publish(f.engines(t, x, u, o, encoded=True))
         if due("applied"):
-            self.pub_applied.publish(f.applied(t, u))
+            self.pub_applied.publish(f.applied(t, u, encoded=True))
         if due("mass"):
-            self.pub_mass.publish(f.mass(t, o))
+            self.pub_mass.publish(f.mass(t, o, encoded=True))
         pose = None
         if due("imu") or due("odometry") or due("tf"):
             pose = f._pose(x)
         if due("imu"):
-            for pub, msg in zip(self.pub_imu, f.imus(t, x, o, pose)):
+            for pub, msg in zip(self.pub_imu, f.imus(t, x, o, pose, encoded=True)):
                 pub.publish(msg)
         if due("odometry"):
-            self.pub_odom.publish(f.odometry(t, x, o, pose))
+            self.pub_odom.publish(f.odometry(t, x, o, pose, encoded=True))
         if due("tf"):
-            self.pub_tf.publish(f.tf(t, x, pose))
+            self.pub_tf.publish(f.tf(t, x, pose, encoded=True))
 
     # ---- commands ----------------------------------------------------------------------------------
     def _on_command(self, msg):
