@@ -149,6 +149,7 @@ class MessageFactory:
         self.n_surfaces = self.model.n_surfaces
         self.input_names = [str(n) for n in self.model.input_names]
         self._writers = {}
+        self._commands_of = (None, [])
         self._engine_keys = [tuple(f"engines.{i}.{f}" for f in ("pla_command_deg", "pla_filtered_deg", "net_thrust_lbf",
                                                                "thrust_max_lbf", "thrust_min_lbf"))
                              + (f"pla{i + 1}_filtered_deg", f"thrust{i + 1}_lbf") for i in range(n_eng)]
@@ -216,7 +217,7 @@ class MessageFactory:
         if self.engine_names:
             tmax, tmin = M.engine_thrust_ranges(self.model, x[None, :], [o["mach"]])
             tmax, tmin = tmax[0].tolist(), tmin[0].tolist()
-            cmd = M.engine_commands(self.model, u).tolist()
+            cmd = self._engine_commands(u)
             for i, (command, filtered, thrust, high, low, pla, net) in enumerate(self._engine_keys):
                 leaves[command], leaves[filtered] = cmd[i], o[pla]
                 leaves[thrust], leaves[high], leaves[low] = o[net], tmax[i], tmin[i]
@@ -225,6 +226,13 @@ class MessageFactory:
             m.header.frame_id = BASE_LINK_FRD
             m.engines = [Engine(name=str(n)) for n in self.engine_names]
         return self._make(EngineState, setup, leaves, encoded)
+
+    def _engine_commands(self, u) -> list:
+        """M.engine_commands of the held inputs, worked out again only when they change (a command)."""
+        key = np.asarray(u, dtype=float).tobytes()
+        if key != self._commands_of[0]:
+            self._commands_of = (key, M.engine_commands(self.model, u).tolist())
+        return self._commands_of[1]
 
     def mass(self, t, o, encoded: bool = False):
         """Mass, CG and inertia now (geometry_msgs/InertiaStamped, SI; see recording.messages.mass_fields)."""
