@@ -77,7 +77,9 @@ from .config import PARAMETERS, PREFIXED, ConfigError, DynamicsConfig  # noqa: E
 from .node_base import ConfiguredNode  # noqa: E402
 from .qualities_service import register_qualities  # noqa: E402
 
-STREAM_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=100, reliability=ReliabilityPolicy.RELIABLE)
+# The history a free-running node keeps for a subscriber that lags (the recorder, writing each sample):
+# reliable delivery drops only what falls out of it, so it holds more than a check case's 801 steps.
+STREAM_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=5000, reliability=ReliabilityPolicy.RELIABLE)
 COMMAND_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=10, reliability=ReliabilityPolicy.RELIABLE)
 LATCHED_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1, reliability=ReliabilityPolicy.RELIABLE,
                          durability=DurabilityPolicy.TRANSIENT_LOCAL)
