@@ -77,4 +77,8 @@ else
   say "installing hsct_sim (editable) with test, bench and campaign extras"
   "${PIP[@]}" install -q -e "$REPO[test,bench,campaign]"
 fi
+# The physics kernels compile once per machine and version of the source: here, once, rather than in
+# every node process a launch or the tests start together (minutes when they all compile at once).
+say "compiling the physics kernels (once per machine and source version; seconds when cached)"
+"$VENV/bin/python" -m hsct_sim.sim.kernels
 say "done: $VENV (activate with: source $VENV/bin/activate)"

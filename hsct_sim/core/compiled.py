@@ -98,11 +98,20 @@ class _FirstCall:
     def __init__(self, fn, signature: str, parallel: bool):
         self.__wrapped__, self.__doc__, self.__name__ = fn, fn.__doc__, fn.__name__
         self._signature, self._parallel, self._compiled = signature, parallel, None
+        FIRST_CALL_KERNELS.append(self)
 
-    def __call__(self, *args):
+    def compiled(self):
+        """The compiled kernel (compiling it, or loading it from the cache, now if need be)."""
         if self._compiled is None:
             self._compiled = _compile(self.__wrapped__, self._signature, self._parallel)
-        return self._compiled(*args)
+        return self._compiled
+
+    def __call__(self, *args):
+        return (self._compiled or self.compiled())(*args)
+
+
+#: Every kernel compiled at its first call, in the modules imported so far (see hsct_sim.sim.kernels).
+FIRST_CALL_KERNELS: list = []
 
 
 def part(signature: str, inline: bool = False):

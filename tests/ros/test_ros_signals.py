@@ -152,7 +152,7 @@ def _trial(mode: str, i: int, tmp: Path, domains: queue.Queue, rng: random.Rando
     out = tmp / tag
     params = {k: (str(out) if v == "OUT" else v) for k, v in params.items()}
     domain = domains.get()
-    others = []
+    others, proc = [], None
     try:
         if beside == "dynamics":
             others.append(zygote.fork(domain, tmp / f"{tag}_dynamics.log", "dynamics",
@@ -185,8 +185,8 @@ def _trial(mode: str, i: int, tmp: Path, domains: queue.Queue, rng: random.Rando
                 bag_ok = f"{type(exc).__name__}: {exc}"
         return mode, sig.name, rc, took, bag_ok, log
     finally:
-        for p in others:
-            _stop(p)
+        for p in others + ([proc] if proc is not None else []):
+            _stop(p)       # a node left running by a failed trial would run on after the test
         domains.put(domain)
 
 

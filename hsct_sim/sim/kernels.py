@@ -1,0 +1,47 @@
+"""Compile (or load from the cache) every kernel of the physics now: ``python -m hsct_sim.sim.kernels``.
+
+The kernels compile once per machine and version of the source (:mod:`hsct_sim.core.compiled`), at
+their first use.  Processes that start together on a cold cache -- the nodes of a launch, the tests'
+node processes -- would each compile the same kernels at once; running this first (the set-up script
+does) compiles them once, and every later process loads them.
+"""
+from __future__ import annotations
+
+import sys
+import time
+
+import numpy as np
+
+
+def compile_all() -> list:
+    """Import every module with kernels, compile each kernel that waits for its first call, and the Earth's
+    formulas for floats and arrays; return the names compiled."""
+    from ..core import atmosphere, earth, tables, turbulence  # noqa: F401  (their kernels compile on import)
+    from ..core.compiled import FIRST_CALL_KERNELS
+    from ..vehicle import mass, model_kernel  # noqa: F401
+    from ..vehicle.aero import data_defined, derivative_aero, forces, refh, rocket  # noqa: F401
+    from ..vehicle.propulsion import kernels  # noqa: F401
+    from . import fixed_step  # noqa: F401
+    for k in FIRST_CALL_KERNELS:
+        k.compiled()
+    one, many = 0.5, np.array([0.5, 0.6])
+    for args in ((one, one), (many, many)):
+        earth.radii_of_curvature(args[0], earth.WGS84_A_FT, earth.WGS84_E2)
+        earth.geodetic_to_ecef(args[0], args[1], args[0] * 1e4, earth.WGS84_A_FT, earth.WGS84_E2)
+        earth.j2_gravity_ned(args[0], args[1] * 1e4, earth.WGS84_A_FT, earth.WGS84_E2, earth.WGS84_GM_FT3S2,
+                             earth.WGS84_J2)
+        earth.inverse_square_gravity(args[1] * 1e4, 32.174, earth.WGS84_A_FT)
+    return [k.__name__ for k in FIRST_CALL_KERNELS]
+
+
+def main() -> int:
+    t0 = time.perf_counter()
+    names = compile_all()
+    from ..core.compiled import CACHE_DIR
+    print(f"hsct_sim kernels ready ({len(names)} entry kernels and their parts) in {time.perf_counter() - t0:.1f} s, "
+          f"cached in {CACHE_DIR}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
