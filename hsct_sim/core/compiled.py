@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import hashlib
 import os
+import types
 from pathlib import Path
 
 import numba
@@ -108,6 +109,18 @@ class _FirstCall:
 
     def __call__(self, *args):
         return (self._compiled or self.compiled())(*args)
+
+
+def serial_and_parallel(signature: str, fn, name: str) -> tuple:
+    """``fn`` (a loop over aircraft with ``numba.prange``) as two kernels compiled at their first call:
+    ``<name>_serial`` on one thread and ``<name>_parallel`` over all cores.  numba caches a kernel by its
+    name, so each build gets its own."""
+    def named(suffix):
+        copy = types.FunctionType(fn.__code__, fn.__globals__, f"{name}_{suffix}", fn.__defaults__, fn.__closure__)
+        copy.__qualname__, copy.__doc__ = f"{name}_{suffix}", fn.__doc__
+        return copy
+    return (kernel(signature, on_first_call=True)(named("serial")),
+            kernel(signature, parallel=True, on_first_call=True)(named("parallel")))
 
 
 #: Every kernel compiled at its first call, in the modules imported so far (see hsct_sim.sim.kernels).

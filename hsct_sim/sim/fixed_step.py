@@ -15,13 +15,11 @@ Table lookups outside their grids are counted per slot (see
 """
 from __future__ import annotations
 
-import types
-
 import numba
 import numpy as np
 
 from ..core import state as S
-from ..core.compiled import kernel, part
+from ..core.compiled import part, serial_and_parallel
 from ..core.turbulence import dryden_step
 from ..vehicle.model_kernel import evaluate_aircraft
 
@@ -131,17 +129,9 @@ _SIGNATURE = ("int64(float64[:, :], float64[:, :, :], float64[:, :], float64[:, 
               "float64[:, :, :], int64[:, :], float64[:, :, :], int64[:, :], float64[:, :, :], int64[:, :], int64[:])")
 
 
-def _named(fn, name: str):
-    """``fn`` under another name: numba caches a kernel by its name, so the two builds below need two."""
-    copy = types.FunctionType(fn.__code__, fn.__globals__, name, fn.__defaults__, fn.__closure__)
-    copy.__qualname__, copy.__doc__ = name, fn.__doc__
-    return copy
-
-
 #: The loop on one thread, and with the aircraft of each step spread over the cores; a batch needs enough
 #: aircraft to pay for starting the threads at every step (see :data:`PARALLEL_FROM`).
-run_steps_serial = kernel(_SIGNATURE, on_first_call=True)(_named(_run_steps, "run_steps_serial"))
-run_steps_parallel = kernel(_SIGNATURE, parallel=True, on_first_call=True)(_named(_run_steps, "run_steps_parallel"))
+run_steps_serial, run_steps_parallel = serial_and_parallel(_SIGNATURE, _run_steps, "run_steps")
 PARALLEL_FROM = 256
 
 

@@ -22,7 +22,7 @@ import numpy as np
 
 from ..core import state as S
 from ..core.atmosphere import H_MAX_FT, H_MIN_FT, atmosphere_point
-from ..core.compiled import kernel, part
+from ..core.compiled import part, serial_and_parallel
 from ..core.earth import j2_gravity_ned, radii_of_curvature
 from ..core.kernel_data import KernelData
 from ..core.rigid_body import accelerations_one
@@ -387,12 +387,9 @@ def evaluate_aircraft(x, u, wind_ned, gust_body, fdata, idata, dispersion, want_
     return STATUS_OK
 
 
-@kernel("int64(float64[:, :], float64[:, :], float64[:, :], float64[:, :], float64[:], int64[:], float64[:, :], "
-        "boolean, float64[:, :], float64[:, :], float64[:, :, :], int64[:, :], float64[:, :, :], int64[:])",
-        parallel=True, on_first_call=True)
-def evaluate_batch(x, u, wind_ned, gust_body, fdata, idata, dispersion, want_outputs, xdot, out, m_total, counts, seen,
+def _evaluate_rows(x, u, wind_ned, gust_body, fdata, idata, dispersion, want_outputs, xdot, out, m_total, counts, seen,
                    status):
-    """:func:`evaluate_aircraft` for each row of ``x``/``u``/``wind_ned``/``gust_body``, aircraft in parallel.
+    """:func:`evaluate_aircraft` for each row of ``x``/``u``/``wind_ned``/``gust_body``.
 
     Returns how many table lookups fell outside their grids (``counts`` says which), or -1 if the model
     refused an aircraft's state (``status`` says which).
@@ -404,20 +401,10 @@ def evaluate_batch(x, u, wind_ned, gust_body, fdata, idata, dispersion, want_out
                                       counts[k], seen[k])
         outside += counts[k].sum()
         refused += status[k] != 0
-
     return -1 if refused else outside
 
-@kernel("int64(float64[:, :], float64[:, :], float64[:, :], float64[:, :], float64[:], int64[:], float64[:, :], "
-        "boolean, float64[:, :], float64[:, :], float64[:, :, :], int64[:, :], float64[:, :, :], int64[:])",
-        on_first_call=True)
-def evaluate_serial(x, u, wind_ned, gust_body, fdata, idata, dispersion, want_outputs, xdot, out, m_total, counts, seen,
-                    status):
-    """:func:`evaluate_batch` on one thread: few aircraft cost less than starting the threads."""
-    outside, refused = 0, 0
-    for k in range(x.shape[0]):
-        status[k] = evaluate_aircraft(x[k], u[k], wind_ned[k], gust_body[k], fdata, idata,
-                                      dispersion[k % dispersion.shape[0]], want_outputs, xdot[k], out[k], m_total[k],
-                                      counts[k], seen[k])
-        outside += counts[k].sum()
-        refused += status[k] != 0
-    return -1 if refused else outside
+
+#: One thread (few aircraft cost less than starting the threads) and all cores (large batches).
+evaluate_serial, evaluate_batch = serial_and_parallel(
+    "int64(float64[:, :], float64[:, :], float64[:, :], float64[:, :], float64[:], int64[:], float64[:, :], boolean, "
+    "float64[:, :], float64[:, :], float64[:, :, :], int64[:, :], float64[:, :, :], int64[:])", _evaluate_rows, "evaluate")
