@@ -185,6 +185,25 @@ def test_generalized_formulation_and_interaction_matrices(cruise):
     assert np.all(std.D_interaction[S.N_RIGID:] == 0) and np.all(std.D_interaction[S.H] == 0)
 
 
+def test_sensor_accelerometer_rows_of_g_are_the_lever_arm_terms(cruise):
+    """G of a sensor's n (d n / d x') differs from the CG's by omega_dot x r / g_ref only ([RH 6.2]).
+
+    The rate terms omega x (omega x r) do not depend on the inputs, so the finite-difference D rows of the
+    model's outputs must satisfy D_s - D_cg = (G_s - G_cg) B: an independent check of the closed-form G.
+    """
+    m, x0, u0 = cruise.model, cruise.x0, cruise.u0
+    names = [f"n{a}{s}_g" for s in ("", "_s1") for a in "xyz"]
+    std = linearize(m, x0, u0, outputs=names)
+    gen = linearize(m, x0, u0, outputs=names, formulation="generalized")
+    r = m.sensor_offsets_ft[0]
+    assert np.linalg.norm(r) > 10.0                      # a real lever arm, so the check has teeth
+    for axis in range(3):
+        dg = gen.G[3 + axis] - gen.G[axis]
+        assert np.all(dg[S.VEL] == 0) and np.count_nonzero(dg) == 2
+        dd = std.D[3 + axis] - std.D[axis]
+        assert np.allclose(dd, dg @ std.B, rtol=1e-5, atol=1e-6 * np.abs(dd).max()), names[3 + axis]
+
+
 def test_selection_by_name_and_step_override(cruise):
     m = cruise.model
     lm = linearize(m, cruise.x0, cruise.u0, preferred=True, degrees=True, steps={"u": 0.5, "DSTAB": 0.01},

@@ -6,7 +6,7 @@
 * Central differences (report eqs. [RH 10.37-10.38]): every state and input is
   perturbed by +-Delta and the whole stencil, 2 (n_states + n_inputs) + 1
   points, is ONE batched call of :meth:`AircraftModel.evaluate`.  Steps are
-  scaled to each variable's unit and magnitude (:func:`default_step`);
+  scaled to each variable's unit and magnitude (:func:`default_steps`);
   ``steps={name: step}`` overrides any of them.  ``one_sided=True`` gives the
   unmodified linmod's forward differences [RH 10.35-10.36] for comparison.
 * ``preferred=True``: the transformation [RH 10.16-10.20] to the preferred
@@ -47,15 +47,21 @@ _TO_DEGREES = {"rad": ("deg", "_rad", "_deg"), "rad/s": ("deg/s", "_rps", "_dps"
                "rad/s^2": ("deg/s^2", "_rps2", "_dps2")}
 
 
-def default_step(value: float, unit: str) -> float:
-    """Perturbation for a variable of this unit: 1e-5 of its magnitude, with a floor per unit kind.
+_STEP_FLOOR = {"ft/s": 1e-3, "rad/s": 1e-5, "rad": 1e-6, "ft": 1e-2, "deg": 1e-3}
+
+
+def default_steps(values, units, steps: dict, names) -> np.ndarray:
+    """Perturbation of each variable: ``steps[name]`` if given, else 1e-5 of its magnitude with a floor per unit.
 
     The floors keep the step well above round-off (error ~ 1e-16 f / step)
     and small enough that a piecewise-linear table is sampled on one segment
     almost always (the central difference then is exact).
     """
-    floor = {"ft/s": 1e-3, "rad/s": 1e-5, "rad": 1e-6, "ft": 1e-2, "deg": 1e-3}.get(unit, 1e-6)
-    return max(1e-5 * abs(float(value)), floor)
+    h = np.maximum(1e-5 * np.abs(values), [_STEP_FLOOR.get(unit, 1e-6) for unit in units])
+    for i, name in enumerate(names):
+        if name in steps:
+            h[i] = steps[name]
+    return h
 
 
 def residualise(a, b, c, d, extra_rows, keep, drop):
@@ -248,26 +254,29 @@ def default_outputs(model, preferred: bool) -> list:
     return rigid + list(model.state_names[S.N_RIGID:]) + extra + ["h_dot_fps"]
 
 
-def _load_factor_gradient(model, x0, name):
+def _load_factor_gradient(model, name, g_ref):
     """d(accelerometer output)/d(x_dot) of eqs. [RH 6.1-6.2]: linear in the body accelerations.
 
     At the CG n = (V_dot + omega x V - g_body) / g_ref with the vertical axis up, so each axis takes its own
     acceleration over g_ref (the vertical one negated); a sensor at r from the CG adds omega_dot x r over
-    g_ref, the same way ([RH 6.2]); gravity and the rate terms do not depend on x_dot.
+    g_ref, the same way ([RH 6.2]): d(omega_dot x r)/d(omega_dot) = -[r x], the cross-product matrix of r
+    negated.  Gravity and the rate terms do not depend on x_dot.
     """
     g_row = np.zeros(model.n_states)
     axis = "xyz".index(name[1])
     up = -1.0 if axis == 2 else 1.0
-    g_ref = float(np.ravel(model.earth.accelerometer_reference_fps2(
-        model.earth.gravity_fps2(x0[None, S.H], x0[None, S.LAT])))[0])
     g_row[axis] = up / g_ref
     if name not in ("nx_g", "ny_g", "nz_g"):
-        r = model.sensor_offsets_ft[int(name.split("_s")[1].split("_")[0]) - 1]
-        for j in range(3):
-            e = np.zeros(3)
-            e[j] = 1.0
-            g_row[3 + j] = up * np.cross(e, r)[axis] / g_ref
+        rx, ry, rz = model.sensor_offsets_ft[int(name.split("_s")[1].split("_")[0]) - 1]
+        minus_r_cross = ((0.0, rz, -ry), (-rz, 0.0, rx), (ry, -rx, 0.0))
+        g_row[3:6] = np.multiply(minus_r_cross[axis], up / g_ref)
     return g_row
+
+
+def _accelerometer_reference_fps2(model, x0) -> float:
+    """The g the accelerometer outputs are divided by at x0 (ft/s^2)."""
+    return float(np.ravel(model.earth.accelerometer_reference_fps2(
+        model.earth.gravity_fps2(x0[None, S.H], x0[None, S.LAT])))[0])
 
 
 def linearize(model, x0, u0, states=None, inputs=None, outputs=None, preferred=False, degrees=False, steps=None,
@@ -282,8 +291,8 @@ def linearize(model, x0, u0, states=None, inputs=None, outputs=None, preferred=F
     for k in steps:
         if k not in model.state_names and k not in model.input_names:
             raise KeyError(f"step given for unknown variable {k!r}")
-    hx = np.array([steps.get(n, default_step(v, un)) for n, v, un in zip(model.state_names, x0, model.state_units)])
-    hu = np.array([steps.get(n, default_step(v, un)) for n, v, un in zip(model.input_names, u0, model.input_units)])
+    hx = default_steps(x0, model.state_units, steps, model.state_names)
+    hu = default_steps(u0, model.input_units, steps, model.input_names)
     p_names, p_units = P.names(model), P.units(model)
     out_names = list(outputs) if outputs is not None else default_outputs(model, preferred)
 
@@ -313,16 +322,17 @@ def linearize(model, x0, u0, states=None, inputs=None, outputs=None, preferred=F
     c_b, d_b, g_b = np.zeros((ny, nx)), np.zeros((ny, nu)), np.zeros((ny, nx))
     y0, units = np.zeros(ny), []
     xdot0 = ev.xdot[0]
+    eye, g_ref = np.eye(nx), None
     for i, name in enumerate(out_names):
         base = name[:-4] if name.endswith("_dot") else name
         if name in model.state_names or (name not in ev.outputs and name in p_names):
-            row = np.eye(nx)[model.state_names.index(name)] if name in model.state_names else tx[p_names.index(name)]
+            row = eye[model.state_names.index(name)] if name in model.state_names else tx[p_names.index(name)]
             c_b[i], y0[i] = row, (x0 if name in model.state_names else z0)[
                 (model.state_names if name in model.state_names else p_names).index(name)]
             units.append(model.state_units[model.state_names.index(name)] if name in model.state_names
                          else p_units[p_names.index(name)])
         elif name.endswith("_dot") and (base in model.state_names or base in p_names):
-            row = np.eye(nx)[model.state_names.index(base)] if base in model.state_names else tx[p_names.index(base)]
+            row = eye[model.state_names.index(base)] if base in model.state_names else tx[p_names.index(base)]
             c_b[i], d_b[i], g_b[i], y0[i] = row @ a_b, row @ b_b, row, row @ xdot0
             unit = (model.state_units[model.state_names.index(base)] if base in model.state_names
                     else p_units[p_names.index(base)])
@@ -334,7 +344,9 @@ def linearize(model, x0, u0, states=None, inputs=None, outputs=None, preferred=F
             if name in ("vt_dot_fps2", "alpha_dot_rps", "beta_dot_rps"):
                 g_b[i] = tx[p_names.index({"vt_dot_fps2": "VT", "alpha_dot_rps": "alpha", "beta_dot_rps": "beta"}[name])]
             elif name[0] == "n" and name[1] in "xyz" and name.endswith("_g") and name[2] == "_":
-                g_b[i] = _load_factor_gradient(model, x0, name)
+                if g_ref is None:
+                    g_ref = _accelerometer_reference_fps2(model, x0)
+                g_b[i] = _load_factor_gradient(model, name, g_ref)
         else:
             raise KeyError(f"unknown output {name!r}: use a state {model.state_names}, a preferred state {p_names}, "
                            f"'<state>_dot', or a model output {sorted(ev.outputs)}")
@@ -346,7 +358,10 @@ def linearize(model, x0, u0, states=None, inputs=None, outputs=None, preferred=F
         e_b[S.GENERALIZED_VELOCITY, S.GENERALIZED_VELOCITY] = m_total[0]
     inject = np.zeros((nx, 6))
     inject[S.GENERALIZED_VELOCITY, :] = np.eye(6)
-    dv_b = np.linalg.solve(e_b, inject) if m_total is not None else None
+    dv_b = None
+    if m_total is not None:
+        dv_b = np.zeros((nx, 6))          # E is the identity but for the [M] block: E^-1 [I 0]^T is [M]^-1 there
+        dv_b[S.GENERALIZED_VELOCITY, :] = np.linalg.inv(m_total[0])
 
     s_names, s_units, xs0 = model.state_names, model.state_units, x0
     a, b, c, d, g, dv = a_b, b_b, c_b, d_b, g_b, dv_b
@@ -392,5 +407,6 @@ def linearize(model, x0, u0, states=None, inputs=None, outputs=None, preferred=F
         # E x' = A' x + B' u with A' = E A, B' = E B; y = H' x + G x' + F' u with H' = C - G A, F' = D - G B.
         lm = replace(lm, A=e @ a, B=e @ b, C=c - g @ a, D=d - g @ b, formulation="generalized", E=e,
                      D_interaction=inj, E_interaction=np.zeros((len(out_names), 6)))
-    sel_states = None if states is None else list(states)
-    return lm.select(states=sel_states, inputs=None if inputs is None else list(inputs), outputs=None)
+    if states is None and inputs is None:
+        return lm
+    return lm.select(states=None if states is None else list(states), inputs=None if inputs is None else list(inputs))

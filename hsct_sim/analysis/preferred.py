@@ -25,6 +25,8 @@ RIGID_PREFERRED_UNITS = ("ft/s", "rad", "rad/s", "rad", "ft", "rad/s", "rad/s", 
 # Where each preferred rigid state comes from when it is a plain copy of a body-axis state.
 _COPIED = {"q": S.Q, "theta": S.THETA, "h": S.H, "p": S.P, "r": S.R, "phi": S.PHI, "psi": S.PSI,
            "lat": S.LAT, "lon": S.LON}
+_COPIED_TO = [RIGID_PREFERRED.index(name) for name in _COPIED]
+_COPIED_FROM = list(_COPIED.values())
 
 
 def names(model) -> tuple:
@@ -48,9 +50,7 @@ def to_preferred(model, x) -> np.ndarray:
     z[:, 0] = vt
     z[:, 1] = np.arctan2(va[:, 2], va[:, 0])
     z[:, 8] = np.arcsin(np.clip(va[:, 1] / np.maximum(vt, 1e-9), -1.0, 1.0))
-    for i, name in enumerate(RIGID_PREFERRED):
-        if name in _COPIED:
-            z[:, i] = x[:, _COPIED[name]]
+    z[:, _COPIED_TO] = x[:, _COPIED_FROM]
     z[:, S.N_RIGID:] = x[:, S.N_RIGID:]
     return z
 
@@ -59,9 +59,7 @@ def from_preferred(model, z) -> np.ndarray:
     """Preferred states -> body-axis states, the inverse of :func:`to_preferred` (eq. [RH 10.17])."""
     z = np.atleast_2d(np.asarray(z, dtype=float))
     x = np.empty_like(z)
-    for i, name in enumerate(RIGID_PREFERRED):
-        if name in _COPIED:
-            x[:, _COPIED[name]] = z[:, i]
+    x[:, _COPIED_FROM] = z[:, _COPIED_TO]
     x[:, S.N_RIGID:] = z[:, S.N_RIGID:]
     vt, a, b = z[:, 0], z[:, 1], z[:, 8]
     va = np.stack([vt * np.cos(a) * np.cos(b), vt * np.sin(b), vt * np.sin(a) * np.cos(b)], axis=-1)

@@ -29,7 +29,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..core import state as S
-from ..core.frames import t_bv, to_body
+from ..core.frames import t_bv
 from ..core.rigid_body import ned_velocity, position_rates, rates_relative_to_local
 
 CONDITION_KEYS = ("vt_fps", "alpha_rad", "beta_rad", "u_fps", "v_fps", "w_fps", "p_rps", "q_rps", "r_rps",
@@ -50,7 +50,7 @@ def airmass_body_fps(model, h_ft, lat_rad, tbv):
     if not omega:
         return np.zeros(np.shape(h_ft) + (3,))
     east = omega * model.earth.axis_distance_ft(h_ft, lat_rad)
-    return to_body(tbv, np.stack([np.zeros_like(east), east, np.zeros_like(east)], axis=-1))
+    return tbv[..., :, 1] * east[..., None]          # [T_BV] (0, east, 0): the air moves east
 
 
 def _col(cond, key, n):
