@@ -35,6 +35,7 @@
   <exec_depend>launch_ros</exec_depend>
 
   <test_depend>python3-pytest</test_depend>
+  <test_depend>python3-pytest-xdist</test_depend>
   <test_depend>python3-rosbags-pip</test_depend>
   <test_depend>python3-websockets</test_depend>
 

@@ -185,11 +185,13 @@ def main(argv=None) -> int:
     ap.add_argument("--calls", type=int, default=20, help="service calls per service (default 20)")
     ap.add_argument("--json", help="also write the results here")
     ap.add_argument("--quick", action="store_true", help="a short run: checks that it starts (the suite runs it)")
+    ap.add_argument("--domain-id", type=int, default=100 + os.getpid() % 100,
+                    help="ROS domain id of the run, 1 to 232 (default: 100 + pid mod 100)")
     args = ap.parse_args(argv)
     if args.quick:
         args.seconds, args.calls = 1.0, 2
     with tempfile.TemporaryDirectory(prefix="hsct_bench_ros_") as tmp:
-        b = Bench(100 + os.getpid() % 100, tmp)
+        b = Bench(args.domain_id, tmp)
         try:
             results = {"real_time_100hz": real_time_jitter(b, args.seconds),
                        "free_run_40hz_recorded": free_run(b, args.seconds),

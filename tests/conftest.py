@@ -7,4 +7,5 @@ from hsct_sim.sim.kernels import compile_all
 
 
 def pytest_sessionstart(session):
-    compile_all()
+    if not hasattr(session.config, "workerinput"):     # under pytest-xdist, once in the controller before the workers
+        compile_all()

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import importlib.util
 
+import domains
 import pytest
 from _recording_fixtures import logged, run  # noqa: F401  (pytest fixtures)
 
@@ -66,7 +67,6 @@ _HAVE_ROS = importlib.util.find_spec("rclpy") is not None and importlib.util.fin
 @pytest.mark.slow
 @pytest.mark.skipif(not _HAVE_ROS, reason="needs rclpy and the hsct_msgs interface package (issue 4's set-up)")
 def test_ros_replay_rerecorded_is_identical(logged, tmp_path, monkeypatch):
-    import os
     import threading
 
     import rclpy
@@ -77,8 +77,8 @@ def test_ros_replay_rerecorded_is_identical(logged, tmp_path, monkeypatch):
     _, _, path = logged
     log = read_log(path)
     options = ReplayOptions(rate=20.0, topics=(T.FLIGHT_STATE, T.ACCELEROMETERS, T.ENGINES))
-    # A domain of its own, above the end-to-end tests' block (tests/ros/conftest.py), so they never meet.
-    rclpy.init(domain_id=int(os.environ.get("HSCT_TEST_DOMAIN", 230 + os.getpid() % 3)))
+    # A domain of its own in this session's block (tests/domains.py), so it never meets the end-to-end tests.
+    rclpy.init(domain_id=domains.block_start() + domains.REPLAY)
     try:
         got = []
         sub = Node("rerecord")

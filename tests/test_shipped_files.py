@@ -11,6 +11,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import domains
 import numpy as np
 import pytest
 import yaml
@@ -161,6 +162,8 @@ BENCHES = sorted((REPO / "bench").glob("bench_*.py"))
 @pytest.mark.parametrize("path", BENCHES, ids=ids(BENCHES))
 def test_bench_script_runs_quick(path):
     env = dict(os.environ, ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
-    proc = subprocess.run([sys.executable, path.name, "--quick"], cwd=path.parent, env=env, capture_output=True,
+    # The ROS benchmark gets a domain of this session's block (tests/domains.py): tests run in parallel.
+    domain = ["--domain-id", str(domains.block_start() + domains.BENCH)] if path.name == "bench_ros.py" else []
+    proc = subprocess.run([sys.executable, path.name, "--quick", *domain], cwd=path.parent, env=env, capture_output=True,
                           text=True, timeout=300)
     assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-4000:]

@@ -7,7 +7,6 @@ Everything here skips cleanly, naming what is missing, where rclpy or hsct_msgs 
 from __future__ import annotations
 
 import itertools
-import os
 import signal
 import subprocess
 import sys
@@ -21,14 +20,15 @@ from hsct_sim.ros.environment import ros_environment
 
 # The bag and Foxglove checks shared with the library tests live in tests/.
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+import domains  # noqa: E402
 
 if not ROS_MISSING:
     import rclpy
     from rclpy.executors import SingleThreadedExecutor
     from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
-# Domain ids: a block per test session (from the pid, so parallel sessions rarely meet), one per test.
-_DOMAINS = itertools.count(10 + (os.getpid() % 9) * 24)
+# Domain ids: one per test, from this session's (or xdist worker's) block.
+_DOMAINS = itertools.count(domains.block_start())
 if not ROS_MISSING:
     LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
     STREAM = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
