@@ -127,7 +127,8 @@ def one_run(topics, domain_id: int, tmp: Path, steps_per_s: float, settle_s: flo
     finally:
         if rec.poll() is None:
             rec.kill()
-            rec.communicate()
+            log, _ = rec.communicate()
+            print(log[-3000:], file=sys.stderr)
         pub.close()
     sent = sum(len(rows) for _, _, rows in topics)
     got = Counter(m.topic for m in read_log(next(out_dir.glob("*_bag"))).messages)

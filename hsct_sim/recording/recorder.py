@@ -49,6 +49,7 @@ class Recorder:
         self._lock = threading.RLock()
         self._schemas = {}          # type -> (schema id, parsed types)
         self._channels = {}         # topic -> [channel id, type, count]
+        self._known = {}            # (topic, msgtype) -> its _channels entry, the type checked
         self._start_ns = None
         self._end_ns = 0
         self._dirty = False
@@ -133,32 +134,44 @@ class Recorder:
             return self._record([(topic, msgtype, data, stamp_ns, stamp_ns if publish_ns is None else publish_ns)])
 
     def write_encoded(self, items) -> bool:
-        """Record many already-encoded messages: an iterable of (topic, msgtype, data, stamp_ns)."""
+        """Record many already-encoded messages: an iterable of (topic, msgtype, data, stamp_ns), log time = stamp."""
         if self._writer is None:
             return False
         with self._lock:
-            return self._record((topic, msgtype, bytes(data), stamp, stamp) for topic, msgtype, data, stamp in items)
+            return self._record((topic, msgtype, data, stamp, stamp) for topic, msgtype, data, stamp in items)
 
     def _record(self, items) -> bool:
-        """Add (topic, msgtype, data, log_ns, publish_ns) items, flushing on schedule; call with the lock held."""
+        """Add (topic, msgtype, data, log_ns, publish_ns) items, flushing on schedule; call with the lock held.
+
+        The per-message work is the MCAP writer's and a dict look-up: a recorder node takes tens of thousands of
+        messages a second through here.
+        """
         if self._writer is None:        # failed or closed while the caller waited for the lock
             return False
+        add, known, clock = self._writer.add_message, self._known, time.monotonic
+        lo, hi = self._start_ns, self._end_ns
         try:
             for topic, msgtype, data, log_ns, pub_ns in items:
-                self._add(self._channel(topic, msgtype), data, int(log_ns), int(pub_ns))
-                if time.monotonic() - self._last_flush >= self.flush_interval_s:
+                ch = known.get((topic, msgtype))
+                if ch is None:
+                    ch = known[topic, msgtype] = self._channel(topic, msgtype)
+                log_ns = int(log_ns)
+                add(ch[0], log_ns, data if type(data) is bytes else bytes(data), int(pub_ns), sequence=ch[2])
+                ch[2] += 1
+                if lo is None or log_ns < lo:
+                    lo = log_ns
+                if log_ns > hi:
+                    hi = log_ns
+                self._dirty = True
+                if clock() - self._last_flush >= self.flush_interval_s:
+                    self._start_ns, self._end_ns = lo, hi
                     self._flush_locked()
         except OSError as exc:
             self._fail(exc, "writing the log failed")
             return False
+        finally:
+            self._start_ns, self._end_ns = lo, hi
         return True
-
-    def _add(self, ch, data, log_ns, pub_ns):
-        self._writer.add_message(ch[0], log_ns, data, pub_ns, sequence=ch[2])
-        ch[2] += 1
-        self._start_ns = log_ns if self._start_ns is None else min(self._start_ns, log_ns)
-        self._end_ns = max(self._end_ns, log_ns)
-        self._dirty = True
 
     def _flush_locked(self):
         self._writer.flush()

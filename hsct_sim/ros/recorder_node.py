@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import sys
 import time
+from contextlib import ExitStack
 from pathlib import Path
 
 from . import environment, shutdown
@@ -30,8 +31,9 @@ if __name__ == "__main__":
     shutdown.install()      # before the heavy imports: a stop signal during start-up is a stop too
 environment.apply_defaults()
 
+from rclpy.callback_groups import CallbackGroup  # noqa: E402
+from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy  # noqa: E402
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy  # noqa: E402
-from rclpy.serialization import deserialize_message  # noqa: E402
 
 from . import run_results  # noqa: E402
 from .config import ParameterSpec  # noqa: E402
@@ -42,26 +44,62 @@ from .replay_node import message_class  # noqa: E402
 READY_LINE = "recorder: ready"
 NOT_RECORDED = frozenset({"/rosout", "/parameter_events"})
 DISCOVERY_PERIOD_S = 0.1
-# The recorder takes each message in Python (a deserialization for its stamp, a bag write): on a loaded machine it
-# falls behind a free-running lockstep node by more than the nodes' stream depth (100), and the oldest messages
-# were overwritten in its reader's queue: measured, 708 to 801 of the check case's 801 steps recorded in 4 runs
-# at a load of 5 on 2 cores.  Its own queue holds a whole check case per topic.
+# A lagging recorder must not lose what its reader's queue overwrites: measured, 708 to 801 of the check case's 801
+# steps recorded in 4 runs at a load of 5 on 2 cores with the nodes' stream depth (100).  Its own queue holds a whole
+# check case per topic.
 RECORD_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=5000, reliability=ReliabilityPolicy.RELIABLE)
-DRAIN_S = 0.5           # wall s at most, after a stop signal, to take in messages already sent
+WAIT_S = 0.01           # wall s: longest wait for messages before the timers and services get their turn
+# Each wake costs about as much as taking 2 messages (the wait set over every topic): a recorder that keeps up would
+# wake for every message, so after a wake that took few it lets them gather for a moment (the bag's log time is
+# DDS's receive time, not the take's).
+GATHER_BELOW = 64
+GATHER_S = 0.002
+DRAIN_S = 1.2           # wall s at most, after a stop signal, to take in what DDS holds (the bag's close follows)
+DRAIN_QUIET_S = 0.05    # ... done once nothing came for this long
 PARAMETERS = run_results.PARAMETERS + (
     ParameterSpec("foxglove_port", "integer", 0, "serve every topic live over the Foxglove WebSocket protocol on "
                   "this port; 0: no server", 0, 65535),
     ParameterSpec("foxglove_host", "string", "127.0.0.1", "address the Foxglove server binds to"),
 )
+_NO_SAMPLE = -1
 
 
-def _stamp_ns(msg):
-    """The sample time of a message (its header stamp; a TFMessage's first transform's; a Clock's), or None."""
-    header = getattr(msg, "header", None)
-    if header is None and getattr(msg, "transforms", None):
-        header = msg.transforms[0].header
-    t = header.stamp if header is not None else getattr(msg, "clock", None)
-    return None if t is None else t.sec * 1_000_000_000 + t.nanosec
+def stamp_offset(cls) -> int:
+    """Where a message's sample time (builtin_interfaces/Time: int32 sec, uint32 nanosec) lies in its CDR bytes.
+
+    4 (right after the encapsulation header) for a message whose first field is a std_msgs/Header (its stamp comes
+    first) or a Time (rosgraph_msgs/Clock); 8 for one whose first field is a sequence of those (tf2_msgs/TFMessage:
+    the first transform's, after the sequence's uint32 length); :data:`_NO_SAMPLE` for any other.
+    """
+    first = next(iter(cls.get_fields_and_field_types().values()), "")
+    if first in ("std_msgs/Header", "builtin_interfaces/Time"):
+        return 4
+    if first.startswith("sequence<") and "," not in first:
+        inner = first[len("sequence<"):-1]
+        if "/" in inner and stamp_offset(message_class(inner.replace("/", "/msg/", 1))) == 4:
+            return 8
+    return _NO_SAMPLE
+
+
+def sample_key(data: bytes, offset: int):
+    """The 8 bytes of the sample time at ``offset`` (equal bytes, equal stamps), or None (no stamp, empty sequence)."""
+    if offset == _NO_SAMPLE or len(data) < offset + 8 or (offset == 8 and data[4:8] == b"\0\0\0\0"):
+        return None
+    return data[offset:offset + 8]
+
+
+class _TakenByTheRecorder(CallbackGroup):
+    """The recording subscriptions: the recorder's loop takes their messages itself, in bulk; the executor (timers,
+    parameter services) never waits on them."""
+
+    def can_execute(self, entity) -> bool:
+        return False
+
+    def beginning_execution(self, entity) -> bool:
+        return False
+
+    def ending_execution(self, entity) -> None:
+        pass
 
 
 class RecorderNode(ConfiguredNode):
@@ -74,8 +112,10 @@ class RecorderNode(ConfiguredNode):
         p = self.params
         self.out_dir = Path(str(p.get("out_dir", "results")))
         self.scenario_name = str(p.get("scenario", ""))
-        self.held = {}              # topic -> (sample ns, receive ns, msgtype, data): the last of its sample
+        self.held = {}              # topic -> (sample key, receive ns, msgtype, data): the last of its sample
         self.subscribed = {}
+        self.streams = {}           # subscription's handle -> (subscription, topic, msgtype, stamp offset): the loop's
+        self._group = _TakenByTheRecorder()
         self.bag = self._open_bag()
         self.live = None
         port = int(p.get("foxglove_port", 0))
@@ -118,28 +158,55 @@ class RecorderNode(ConfiguredNode):
                           for i in self.get_publishers_info_by_topic(topic))
             if latched:
                 self.bag.latched.add(topic)
-            self.subscribed[topic] = self.create_subscription(
-                cls, topic, self._on_message(topic, msgtype, cls), LATCHED_QOS if latched else RECORD_QOS, raw=True)
+            sub = self.subscribed[topic] = self.create_subscription(
+                cls, topic, _taken_by_the_loop, LATCHED_QOS if latched else RECORD_QOS, raw=True,
+                callback_group=self._group)
+            self.streams[sub.handle.pointer] = (sub, topic, msgtype, stamp_offset(cls))
 
-    def _on_message(self, topic, msgtype, cls):
-        def cb(data):
-            received = time.time_ns()
-            msg = deserialize_message(data, cls)
-            sample = _stamp_ns(msg)
-            held = self.held.get(topic)
+    def take(self, timeout_s: float) -> int:
+        """Wait up to ``timeout_s`` for messages on the recorded topics, take every one there is; how many."""
+        streams = self.streams
+        if not streams:
+            time.sleep(timeout_s)
+            return 0
+        with ExitStack() as handles:
+            subs = [sub.handle for sub, *_ in streams.values()]
+            for handle in subs:
+                handles.enter_context(handle)       # not destroyed while the wait set holds it
+            handles.enter_context(self.context.handle)
+            ws = _rclpy.WaitSet(len(subs), 0, 0, 0, 0, 0, self.context.handle)
+            for handle in subs:
+                ws.add_subscription(handle)
+            ws.wait(int(timeout_s * 1e9))
+            taken = 0
+            for pointer in ws.get_ready_entities("subscription"):
+                taken += self._take_all(*streams[pointer])
+        return taken
+
+    def _take_all(self, sub, topic, msgtype, offset) -> int:
+        """Take what one subscription holds; record each sample once (the last message of each stamp)."""
+        take, cls = sub.handle.take_message, sub.msg_type
+        held, live, out = self.held.get(topic), self.live, []
+        n = 0
+        while (got := take(cls, True)) is not None:
+            data, info = got
+            received = info["received_timestamp"] or time.time_ns()
+            sample = sample_key(data, offset)
             if held is not None and (sample is None or held[0] != sample):
-                self._record(topic, *held[1:])
-            self.held[topic] = (sample, received, msgtype, bytes(data))
-            if self.live is not None:
-                self.live.publish(topic, msgtype, data, received, latched=topic in self.bag.latched)
+                out.append((topic, msgtype, held[3], held[1]))
+            held = (sample, received, msgtype, data)
+            if live is not None:
+                live.publish(topic, msgtype, data, received, latched=topic in self.bag.latched)
+            n += 1
+        if n:
+            self.held[topic] = held
+            if out:
+                self.bag.write_encoded(out)
             if msgtype == "hsct_msgs/msg/VehicleInfo":
-                self._on_info(msg)
-        return cb
+                self._on_info()
+        return n
 
-    def _record(self, topic, received, msgtype, data):
-        self.bag.write(topic, msgtype, data, received)
-
-    def _on_info(self, msg):
+    def _on_info(self):
         if not self.ready:
             self.ready = True
             # The launcher starts the controller once it reads this line, so nothing is missed.
@@ -156,21 +223,25 @@ class RecorderNode(ConfiguredNode):
         signals.running()
         self._exec = SingleThreadedExecutor(context=self.context)
         self._exec.add_node(self)
-        shutdown.spin_until_stopped(self._exec, signals.event)
-        # Take in what is already on its way (the dynamics node may be a few steps ahead), then stop.
+        next_turn = 0.0
+        while not signals.event.is_set():
+            if self.take(WAIT_S) < GATHER_BELOW:
+                time.sleep(GATHER_S)
+            now = time.monotonic()
+            if now >= next_turn:            # discovery, the ready line, Foxglove's latched repeat, parameters
+                self._exec.spin_once(timeout_sec=0)
+                next_turn = now + WAIT_S
+        # Take in what DDS already holds (a recorder behind a free-running node may hold seconds of it).
         end = time.monotonic() + DRAIN_S
-        while time.monotonic() < end:
-            t0 = time.monotonic()
-            self._exec.spin_once(timeout_sec=0.05)
-            if time.monotonic() - t0 >= 0.045:
-                break           # nothing came for 50 ms
+        while time.monotonic() < end and self.take(DRAIN_QUIET_S):
+            pass
         return 0
 
     def close(self):
         """Record the last sample of each topic, close the bag (and the Foxglove server), destroy the node."""
         try:
-            for topic, held in self.held.items():
-                self._record(topic, *held[1:])
+            self.bag.write_encoded([(topic, msgtype, data, received)
+                                    for topic, (_, received, msgtype, data) in self.held.items()])
             self.held.clear()
             if self.live is not None:
                 self.live.close()
@@ -180,6 +251,10 @@ class RecorderNode(ConfiguredNode):
             if self._exec is not None:
                 self._exec.shutdown()
             self.destroy_node()
+
+
+def _taken_by_the_loop(_data):
+    raise AssertionError("the recorder's loop takes these messages itself")
 
 
 def main(argv=None) -> int:
