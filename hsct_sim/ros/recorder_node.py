@@ -54,8 +54,8 @@ WAIT_S = 0.01           # wall s: longest wait for messages before the timers an
 # DDS's receive time, not the take's).
 GATHER_BELOW = 64
 GATHER_S = 0.002
-DRAIN_S = 1.2           # wall s at most, after a stop signal, to take in what DDS holds (the bag's close follows)
-DRAIN_QUIET_S = 0.05    # ... done once nothing came for this long
+DRAIN_S = 1.4           # wall s at most, after a stop signal, to take in what DDS holds (the bag's close follows)
+DRAIN_QUIET_S = 0.25    # ... done once nothing came for this long (a reliable writer's repairs come in bursts)
 PARAMETERS = run_results.PARAMETERS + (
     ParameterSpec("foxglove_port", "integer", 0, "serve every topic live over the Foxglove WebSocket protocol on "
                   "this port; 0: no server", 0, 65535),
