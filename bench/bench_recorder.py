@@ -161,11 +161,13 @@ def main(argv=None) -> int:
         for _ in range(args.repeat):
             for kind, settle in (("settled", 1.0), ("stopped_at_once", 0.0)):
                 results[kind].append(one_run(topics, domain, Path(tmp), args.steps_per_s, settle))
+    per_step = sum(len(rows) > 1 for _, _, rows in topics)      # messages per step
     for kind in ("settled", "stopped_at_once"):
         for r in results[kind]:
             print(f"{kind:16s}: {r['sent_msgs']} msgs sent at {r['offered_msgs_per_s']:,.0f} msgs/s "
                   f"({r['offered_steps_per_s']:,.0f} steps/s); recorded {r['recorded_fraction']:.2%}, "
-                  f"{r['duplicates']} duplicates; recorder CPU {r['recorder_cpu_us_per_msg']:.1f} us/msg before the stop; "
+                  f"{r['duplicates']} duplicates; recorder CPU {r['recorder_cpu_us_per_msg']:.1f} us/msg before the stop "
+                  f"(one core: {1e6 / r['recorder_cpu_us_per_msg'] / per_step:,.0f} steps/s); "
                   f"stop took {r['stop_s']:.2f} s, exit {r['exit']}"
                   + (f"; missing {r['missing_by_topic']}" if r["missing_by_topic"] else "") + r["log_tail"])
     if args.json:

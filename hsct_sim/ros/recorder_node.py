@@ -4,14 +4,20 @@ It discovers the topics the nodes publish (``/tf``, ``/tf_static``, ``/clock``, 
 everything but ROS's own ``/rosout`` and ``/parameter_events``) and subscribes to each as it appears, with
 the publishers' durability, taking the CDR bytes as they arrive: the bag is
 ``<out_dir>/<scenario>_ros_bag/`` (:class:`hsct_sim.recording.Recorder`; log time the receive time on the
-system clock, as rosbag2 records; header stamps stay simulation time).  Each sample is recorded once: a
+system clock, DDS's, as rosbag2 records; header stamps stay simulation time).  Each sample is recorded once: a
 topic's messages with the same header stamp (a paused node repeating its state, the run before a reset)
 keep only the last.  With ``foxglove_port`` > 0 it serves the same messages live over the Foxglove
 WebSocket protocol (:class:`hsct_sim.recording.foxglove_live.LiveServer`, on ``foxglove_host``, 127.0.0.1 by
-default).  On SIGINT or SIGTERM it takes in what is already on its way, closes the bag and exits 0
-(within the 2 s every node has).  It writes nothing else: ``hsct-sim launch`` then writes the CSV, PNG,
+default).  On SIGINT or SIGTERM it takes in what DDS already holds for it (until nothing came for
+:data:`DRAIN_QUIET_S`, :data:`DRAIN_S` at most), closes the bag and exits 0 (within the 2 s every node has).  It
+writes nothing else: ``hsct-sim launch`` then writes the CSV, PNG,
 Rerun recording and summary from the closed bag, in its own process
 (:func:`hsct_sim.ros.run_results.write_results`, which does the same for a recorder started otherwise).
+
+It keeps up with a node free-running at 100x real time at 40 Hz (45,000 messages/s) where the CPU allows:
+its loop takes the messages off a wait set over the recorded topics itself, a burst at a time (no executor
+callback per message), reads each one's sample time straight from its CDR bytes (:func:`stamp_offset`) and
+hands the burst to the bag in one call (bench/bench_recorder.py measures it).
 
 Parameters: ``out_dir`` (bag and results), ``scenario`` (names the bag and the results, gives the bag's
 metadata, the summary and the comparison; "" to name them ``run``), ``compare_with_library`` (false), ``mcap``
