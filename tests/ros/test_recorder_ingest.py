@@ -55,6 +55,7 @@ def test_no_sample_key_without_a_stamp():
     assert sample_key(serialize_message(TFMessage()), stamp_offset(TFMessage)) is None
 
 
+@pytest.mark.slow
 def test_recorder_stopped_at_once_records_everything_sent(domain_id, tmp_path):
     """bench_recorder's run stopped at once: 2,000 steps of every topic published at 1,000 steps/s (11,000
     messages/s; the recorder before took 7,000), the recorder stopped the moment the last is sent: within the 2 s,
