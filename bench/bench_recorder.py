@@ -150,6 +150,8 @@ def main(argv=None) -> int:
     ap.add_argument("--repeat", type=int, default=2, help="runs of each kind (default 2)")
     ap.add_argument("--json", help="also write the results here")
     ap.add_argument("--quick", action="store_true", help="a short run: checks that it starts (the suite runs it)")
+    ap.add_argument("--domain-id", type=int, default=100 + os.getpid() % 100,
+                    help="ROS domain id of the run, 1 to 232 (default: 100 + pid mod 100)")
     args = ap.parse_args(argv)
     if args.quick:
         args.seconds, args.repeat, args.steps_per_s = 0.25, 1, 2000.0
@@ -157,10 +159,9 @@ def main(argv=None) -> int:
     topics = encoded_topics(steps)
     results = {"steps": steps, "settled": [], "stopped_at_once": []}
     with tempfile.TemporaryDirectory(prefix="hsct_bench_rec_") as tmp:
-        domain = 100 + os.getpid() % 100
         for _ in range(args.repeat):
             for kind, settle in (("settled", 1.0), ("stopped_at_once", 0.0)):
-                results[kind].append(one_run(topics, domain, Path(tmp), args.steps_per_s, settle))
+                results[kind].append(one_run(topics, args.domain_id, Path(tmp), args.steps_per_s, settle))
     per_step = sum(len(rows) > 1 for _, _, rows in topics)      # messages per step
     for kind in ("settled", "stopped_at_once"):
         for r in results[kind]:
