@@ -9,3 +9,17 @@ from hsct_sim.sim.kernels import compile_all
 def pytest_sessionstart(session):
     if not hasattr(session.config, "workerinput"):     # under pytest-xdist, once in the controller before the workers
         compile_all()
+
+
+# The longest files (measured, slowest first): each runs whole on one worker, so started last they would end
+# the run alone on one core while the other idles.
+LONGEST_FIRST = ("tests/ros/test_colcon.py", "tests/ros/test_ros_signals.py", "tests/test_shipped_files.py",
+                 "tests/ros/test_ros_end_to_end.py", "tests/ros/test_ros_boost.py")
+
+
+def pytest_collection_modifyitems(items):
+    def rank(item):
+        path = item.nodeid.split("::", 1)[0]
+        return LONGEST_FIRST.index(path) if path in LONGEST_FIRST else len(LONGEST_FIRST)
+    items.sort(key=rank)        # stable: the rest keep their order
+
