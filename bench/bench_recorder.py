@@ -30,6 +30,8 @@ import time
 from collections import Counter
 from pathlib import Path
 
+import ros_bench_options
+
 from hsct_sim.ros.environment import apply_defaults, ros_environment
 
 apply_defaults()
@@ -148,10 +150,7 @@ def main(argv=None) -> int:
     ap.add_argument("--steps-per-s", type=float, default=4000.0, help="publishing rate, steps/s (0: flat out)")
     ap.add_argument("--seconds", type=float, default=3.0, help="publishing time at that rate (default 3)")
     ap.add_argument("--repeat", type=int, default=2, help="runs of each kind (default 2)")
-    ap.add_argument("--json", help="also write the results here")
-    ap.add_argument("--quick", action="store_true", help="a short run: checks that it starts (the suite runs it)")
-    ap.add_argument("--domain-id", type=int, default=100 + os.getpid() % 100,
-                    help="ROS domain id of the run, 1 to 232 (default: 100 + pid mod 100)")
+    ros_bench_options.add_options(ap)
     args = ap.parse_args(argv)
     if args.quick:
         args.seconds, args.repeat, args.steps_per_s = 0.25, 1, 2000.0

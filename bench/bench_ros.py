@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import re
 import signal
 import subprocess
@@ -22,6 +21,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+import ros_bench_options
 
 from hsct_sim.ros.environment import apply_defaults, ros_environment
 
@@ -183,10 +183,7 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seconds", type=float, default=10.0, help="wall seconds per timing run (default 10)")
     ap.add_argument("--calls", type=int, default=20, help="service calls per service (default 20)")
-    ap.add_argument("--json", help="also write the results here")
-    ap.add_argument("--quick", action="store_true", help="a short run: checks that it starts (the suite runs it)")
-    ap.add_argument("--domain-id", type=int, default=100 + os.getpid() % 100,
-                    help="ROS domain id of the run, 1 to 232 (default: 100 + pid mod 100)")
+    ros_bench_options.add_options(ap)
     args = ap.parse_args(argv)
     if args.quick:
         args.seconds, args.calls = 1.0, 2
