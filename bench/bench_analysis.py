@@ -87,7 +87,8 @@ def main(argv=None) -> int:
     else:
         print(f"  JSBSim FGLinearization {peer_lin['A'].shape[0]} states x {peer_lin['B'].shape[1]} inputs: "
               f"{peer_lin['median_s'] * 1e3:8.2f} ms;  FGLinearization/ours = {peer_lin['median_s'] / lin['median_s']:6.1f}")
-    print("goals: trim no slower than JSBSim's (ratio >= 1), full linear model >= 10x faster (ratio >= 10)")
+    print("goals: trim at most half JSBSim's time (JSBSim/ours >= 2), full linear model within 1 ms and >= 10x faster "
+          "than FGLinearization")
     return 0
 
 
