@@ -29,7 +29,8 @@ from ..core.rigid_body import accelerations_one
 from .aero.forces import MIN_SPEED_FPS, aero_forces_one
 from .aero.kernels import N_AERO_INPUTS, N_COEFFICIENTS, aero_coefficients
 from .mass import MS_CG, MS_INERTIA, MS_MASS, MS_R_ARC, MS_SIZE, MS_WEIGHT, MS_XCG_PMAC, mass_at
-from .propulsion.kernels import ENGINES_NONE, engines_evaluate
+from .propulsion.kernels import ENGINES_NONE, ENGINES_REFH, ENGINES_ROCKET, ENGINES_THROTTLE, engines_evaluate, \
+    engines_thrust, refh_thrust_limits
 
 # Earth kinds and the Earth's floats (offset MH_EARTH in fdata).
 EARTH_ROUND, EARTH_FLAT, EARTH_WGS84 = range(3)
@@ -38,7 +39,7 @@ EARTH_ROUND, EARTH_FLAT, EARTH_WGS84 = range(3)
 # The model header in idata, from offset 0.
 (MH_EARTH, MH_MASS, MH_AERO_KIND, MH_AERO, MH_ENGINE_KIND, MH_ENGINES, MH_N_SURFACES, MH_N_ENGINE_INPUTS,
  MH_N_ENGINE_STATES, MH_N_ENGINES, MH_PROPELLANT, MH_N_PROPELLANT, MH_GEOMETRY, MH_SENSORS, MH_N_SENSORS,
- MH_RIGID, MH_TLIMIT, MH_REPORT_FORM, MH_N_OUTPUTS, MH_DISPERSED, MH_SIZE) = range(21)
+ MH_RIGID, MH_TLIMIT, MH_REPORT_FORM, MH_N_OUTPUTS, MH_DISPERSED, MH_ENGINE_LIMITS, MH_SIZE) = range(22)
 
 # Per-aircraft variations of a batch (Monte Carlo runs), one row per aircraft: the mass properties
 # (mass_at's MS_* order), multipliers of the six steady coefficients (CD CY CL Cl Cm Cn) and of the
@@ -49,8 +50,8 @@ DISPERSED_MASS, DISPERSED_AERO, DISPERSED_THRUST = 1, 2, 4
 STATUS_OK, STATUS_ALTITUDE = 0, 1
 
 #: The outputs every vehicle has, in the order of the kernel's output row; then, per vehicle, the ECEF
-#: position (curved Earth), the aerodynamic and propulsive forces, per engine thrust and filtered PLA, and
-#: per sensor its load factors (see :func:`output_names`).
+#: position (curved Earth), the aerodynamic and propulsive forces, per engine thrust and filtered PLA,
+#: per sensor its load factors, and per engine its thrust range now (see :func:`output_names`).
 BASE_OUTPUTS = (
     "mach", "qbar_psf", "vt_fps", "vt_arc_fps", "alpha_rad", "beta_rad", "alpha_arc_rad", "beta_arc_rad",
     "vt_dot_fps2", "alpha_dot_rps", "beta_dot_rps", "gamma_h_rad", "gamma_v_rad", "h_dot_fps",
@@ -76,6 +77,8 @@ def output_names(model) -> tuple:
         names += [f"thrust{k + 1}_lbf", f"pla{k + 1}_filtered_deg"]
     for k in range(len(model.sensors_bs_bl_wl_in)):
         names += [f"n{axis}_s{k + 1}_g" for axis in "xyz"]
+    for k in range(model.engines.count if model.engines else 0):
+        names += [f"thrust{k + 1}_max_lbf", f"thrust{k + 1}_min_lbf"]
     return tuple(names)
 
 
@@ -110,6 +113,9 @@ def pack_model(model) -> tuple:
     kd.set_int(header + MH_TLIMIT, opts.tlimit)
     kd.set_int(header + MH_REPORT_FORM, opts.translational_form == "report")
     kd.set_int(header + MH_N_OUTPUTS, len(output_names(model)))
+    # The engine inputs' limits, maximum then minimum (the thrust range outputs: the engines at them).
+    kd.set_int(header + MH_ENGINE_LIMITS, kd.floats(list(model.input_max[model.n_surfaces:])
+                                                    + list(model.input_min[model.n_surfaces:]) or [0.0]))
     return (kd,) + kd.finish()
 
 
@@ -384,7 +390,37 @@ def evaluate_aircraft(x, u, wind_ned, gust_body, fdata, idata, dispersion, want_
         out[base + 3 * k] = n_cg[0] + lever[0] / g_ref
         out[base + 3 * k + 1] = n_cg[1] + lever[1] / g_ref
         out[base + 3 * k + 2] = n_cg[2] - lever[2] / g_ref - 1.0
+    if n_engines:
+        _thrust_range(x[S.N_RIGID:S.N_RIGID + n_eng_st], h, mach, fdata, idata, out[base + 3 * idata[MH_N_SENSORS]:],
+                      np.zeros_like(counts), np.zeros_like(seen))
     return STATUS_OK
+
+
+@part("void(float64[:], float64, float64, float64[:], int64[:], float64[:], int64[:], float64[:, :])")
+def _thrust_range(states, h, mach, fdata, idata, out, kd_counts, kd_seen):
+    """Each engine's (thrust_max, thrust_min) (lbf) into ``out`` (2 per engine): what it would settle at with
+    its inputs at their maximum / minimum, the propellant on board kept (the engine sets' ``thrust_range_lbf``):
+    the HSCT's TLIMIT tables (section 4.4), a throttle's limits times its gain, a rocket's eq. [RK 4] at its
+    command limits while it burns.  Lookups here are not the model's: their excursions go to the scratch
+    ``kd_counts``/``kd_seen``, not counted."""
+    kind, o, n_engines = idata[MH_ENGINE_KIND], idata[MH_ENGINES], idata[MH_N_ENGINES]
+    n_in, lim = idata[MH_N_ENGINE_INPUTS], idata[MH_ENGINE_LIMITS]
+    thrust = np.zeros(max(n_engines, 2))
+    if kind == ENGINES_REFH:
+        refh_thrust_limits(fdata, idata, o, h, mach, idata[MH_TLIMIT] != 0, thrust, kd_counts, kd_seen)
+        for k in range(n_engines):
+            out[2 * k], out[2 * k + 1] = thrust[0], thrust[1]
+        return
+    for j in range(2):
+        settled = states.copy()
+        if kind == ENGINES_THROTTLE:
+            for k in range(n_engines):
+                settled[k] = fdata[lim + j * n_in + k]
+        elif kind == ENGINES_ROCKET:
+            settled[0] = fdata[lim + j * n_in]
+        engines_thrust(kind, fdata, idata, o, settled, h, mach, idata[MH_TLIMIT] != 0, thrust, kd_counts, kd_seen)
+        for k in range(n_engines):
+            out[2 * k + j] = thrust[k]
 
 
 def _evaluate_rows(x, u, wind_ned, gust_body, fdata, idata, dispersion, want_outputs, xdot, out, m_total, counts, seen,
