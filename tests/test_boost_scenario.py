@@ -256,15 +256,42 @@ def test_viewer_file_shows_mass_and_thrust_and_a_rocket(boost, tmp_path):
 
 def test_hsct_engine_limits_unchanged_by_the_generalisation():
     """The engine message's limits and command for the HSCT are still its thrust tables and clipped PLA."""
-    from hsct_sim.recording.messages import engine_commands, engine_thrust_ranges
+    from hsct_sim.recording import topics as T
+    from hsct_sim.recording.messages import StreamMessages
     s = load_scenario("yaw_doublet")
     m = s.model
-    tmax, tmin = engine_thrust_ranges(m, s.x0[None], [1.0])
-    ref = m.engines.thrust_limits_lbf(np.array([s.x0[S.H]]), np.array([1.0]), True)
-    assert tmax.shape == (1, 4) and np.all(tmax == ref[0][0]) and np.all(tmin == ref[1][0])
     u = s.u0.copy()
     u[m.input_index("PLA2")] = 1e3
-    assert engine_commands(m, u)[1] == m.engines.pla_max_deg and engine_commands(m, u)[0] == s.u0[m.input_index("PLA1")]
+    outs = m.evaluate(s.x0[None], u[None]).outputs
+    tmax, tmin = m.engines.thrust_limits_lbf(np.array([s.x0[S.H]]), outs["mach"], True)
+    program = StreamMessages(m, s.sensor_names)
+    columns = program.columns(program.rows([0.0], s.x0[None], outs, u[None]))
+    engines = columns[[st.topic for st in program.streams].index(T.ENGINES)]
+    assert [engines[f"engines.{k}.thrust_max_lbf"][0] for k in range(4)] == [tmax[0]] * 4
+    assert [engines[f"engines.{k}.thrust_min_lbf"][0] for k in range(4)] == [tmin[0]] * 4
+    assert engines["engines.1.pla_command_deg"][0] == m.engines.pla_max_deg
+    assert engines["engines.0.pla_command_deg"][0] == s.u0[m.input_index("PLA1")]
+
+
+@pytest.mark.parametrize("scenario", ["yaw_doublet", "rocket_boost"])
+def test_thrust_range_outputs_are_the_engine_sets_own(scenario):
+    """The model's thrust range outputs (compiled, for the engines message) are the engine set's
+    thrust_range_lbf: the HSCT's TLIMIT tables, the rocket's eq. [RK 4] at its command limits (zero burnt out)."""
+    s = load_scenario(scenario)
+    m = s.model
+    rng = np.random.default_rng(7)
+    x = np.repeat(s.x0[None], 6, axis=0)
+    x[:, S.H] += rng.uniform(0.0, 20000.0, 6)
+    if scenario == "rocket_boost":
+        x[-1, S.N_RIGID + 1] = 0.0           # burnt out
+    ev = m.evaluate(x, np.repeat(s.u0[None], 6, axis=0))
+    tmax, tmin = m.engines.thrust_range_lbf(x[:, S.N_RIGID:], x[:, S.H], ev.outputs["mach"], m.options.tlimit)
+    for k in range(m.engines.count):
+        assert np.array_equal(ev.outputs[f"thrust{k + 1}_max_lbf"], tmax[:, k])
+        assert np.array_equal(ev.outputs[f"thrust{k + 1}_min_lbf"], tmin[:, k])
+    assert np.all(tmax[:, 0] >= tmin[:, 0]) and np.ptp(tmax[:5, 0]) > 0
+    if scenario == "rocket_boost":
+        assert tmax[-1, 0] == tmin[-1, 0] == 0.0
 
 
 def test_commands_go_by_name_unless_the_inputs_are_the_hsct_messages_fields():

@@ -194,12 +194,24 @@ _STRUCT_OF_DTYPE = {_DTYPES[t]: _STRUCT[t] for t in _DTYPES}
 
 
 class RowWriter:
-    """One message at a time (a live publisher's): a Layout's template with the leaves ``paths`` written in
-    place, each contiguous run of them by one ``struct.pack_into``; :meth:`bytes` takes {path: value}
-    (a float or int, or a sequence for an array leaf)."""
+    """One message at a time (a live publisher's), its bytes kept and rewritten in place: the float64 leaves
+    ``float_paths`` (in order, an array leaf's elements in turn) from a vector by one NumPy scatter, the other
+    leaves ``paths`` (stamps, counters, flags) each contiguous run of them by one ``struct.pack_into``.
+    :meth:`bytes` takes the vector and {path: value} (a number, or a sequence for an array leaf)."""
 
-    def __init__(self, layout: Layout, paths):
-        self.template = layout.template
+    def __init__(self, layout: Layout, float_paths=(), paths=()):
+        self.data = bytearray(layout.template)
+        # Float64 leaves sit 8-aligned after the 4-byte encapsulation header: one float64 view reaches them all.
+        self._f8 = np.frombuffer(self.data, dtype="<f8", offset=len(ENCAPSULATION),
+                                 count=(len(self.data) - len(ENCAPSULATION)) // 8)
+        positions = []
+        for path in float_paths:
+            offset, dtype, count = layout.leaves[path]
+            if dtype != "<f8" or (offset - len(ENCAPSULATION)) % 8:
+                raise ValueError(f"{path}: not a float64 leaf")
+            first = (offset - len(ENCAPSULATION)) // 8
+            positions += range(first, first + count)
+        self._positions = np.array(positions, dtype=np.int64)
         self.runs = []                   # (format, offset, [paths], array leaf?), then (pack_into, offset, getter)
         end = -1
         for path in sorted(paths, key=lambda p: layout.leaves[p][0]):
@@ -217,11 +229,12 @@ class RowWriter:
             end = offset + struct.calcsize(code)
         self.runs = [(struct.Struct(fmt).pack_into, offset, _getter(run, array)) for fmt, offset, run, array in self.runs]
 
-    def bytes(self, values: dict) -> bytes:
-        buf = bytearray(self.template)
+    def bytes(self, floats=(), values: dict | None = None) -> bytes:
+        if len(self._positions):
+            self._f8[self._positions] = floats
         for pack_into, offset, get in self.runs:
-            pack_into(buf, offset, *get(values))
-        return bytes(buf)
+            pack_into(self.data, offset, *get(values))
+        return bytes(self.data)
 
 
 def _getter(paths, array: bool):

@@ -15,7 +15,6 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..core import state as S
-from ..core.frames import t_bv
 from ..core.units import FT_M, IN_M, SLUG_KG
 from . import rep103
 from . import topics as T
@@ -81,99 +80,208 @@ FLIGHT_STATE_SIGNALS = {
 _RIGID_INDEX = {name: i for i, name in enumerate(S.RIGID_NAMES)}
 
 
-def _columns(x, *index) -> list:
-    """States ``index`` of ``x``: floats of one state (n_states,), (n,) columns of rows (n, n_states).  The
-    mappings below take either, so the node's one message and the library's table are the same numbers."""
-    if np.ndim(x) == 1:
-        row = np.asarray(x, dtype=float).tolist()
-        return [row[i] for i in index]
-    x = np.asarray(x, dtype=float)
-    return [x[:, i] for i in index]
-
-
-_FLIGHT_STATE_FROM = [(f, _RIGID_INDEX.get(s), s) for f, s in FLIGHT_STATE_SIGNALS.items()]
-
-
-def flight_state_fields(x, outputs) -> dict:
-    """FlightState field -> value(s) of states ``x`` (..., n_states) and model ``outputs`` (same leading shape)."""
-    if np.ndim(x) == 1:
-        row = np.asarray(x, dtype=float).tolist()
-        return {f: row[i] if i is not None else float(outputs[s]) for f, i, s in _FLIGHT_STATE_FROM}
-    x = np.asarray(x, dtype=float)
-    return {f: x[..., i] if i is not None else np.asarray(outputs[s], dtype=float) for f, i, s in _FLIGHT_STATE_FROM}
-
-
 def _surface_field(input_name: str) -> str:
     return f"{input_name.lower()}_deg"
 
 
-# ---- what the nodes and the batch recorder both publish (one definition, no ROS) ----------------------------
-def engine_commands(model, u) -> np.ndarray:
-    """Each engine's command (n, count): its first engine input (PLA1..n, a rocket's TAU), within the input limits."""
-    eng = model.engines
-    cmd = np.clip(np.asarray(u, dtype=float)[..., model.n_surfaces:], eng.input_min, eng.input_max)
-    return cmd[..., :eng.count]
+# ---- the streamed topics: what the dynamics node publishes every step and the library bag's rows (no ROS) ------
+_INERTIA_SI = SLUG_KG * FT_M ** 2
+#: geometry_msgs/Inertia (SI) of the mass outputs: field <- (output, factor).  m (kg); com: the CG in the
+#: station-datum frame (:data:`topics.STATION_FRAME`, FLU, m); the inertia tensor about the CG in FLU axes
+#: (kg m^2; FRD -> FLU leaves ixx, iyy, izz and the tensor's xz element, which is the report's Ixz, eq. 2.10).
+#: They change as propellant burns.  ixy and iyz are zero.
+MASS_FIELDS = {"inertia.m": ("mass_slug", SLUG_KG), "inertia.com.x": ("xcg_bs_in", -IN_M),
+               "inertia.com.y": ("ycg_bl_in", -IN_M), "inertia.com.z": ("zcg_wl_in", IN_M),
+               "inertia.ixx": ("ixx_slugft2", _INERTIA_SI), "inertia.iyy": ("iyy_slugft2", _INERTIA_SI),
+               "inertia.izz": ("izz_slugft2", _INERTIA_SI), "inertia.ixz": ("ixz_slugft2", _INERTIA_SI)}
+#: FlightState fields the dynamics node fills from its own status (the library bag: the template's values).
+STATUS_FIELDS = ("epoch", "paused", "surfaces_stale", "throttle_stale", "surfaces_age_s", "throttle_age_s",
+                 "commands_accepted", "commands_rejected", "commands_late", "lockstep_timeouts", "real_time_factor",
+                 "real_time_factor_target")
+STATUS_TEXTS = ("last_rejection", "status_message")
+_ZERO = "zero"
 
 
-def engine_thrust_ranges(model, x, mach) -> tuple:
-    """(thrust_max, thrust_min) (n, count), lbf, of states x (n, n_states) at Mach (n,): the engine set's own
-    :meth:`thrust_range_lbf` (the HSCT's TLIMIT tables; a rocket's eq. [RK 4] at its command limits)."""
-    x = np.atleast_2d(np.asarray(x, dtype=float))
-    mach = np.asarray(mach, dtype=float).reshape(x.shape[0])
-    return model.engines.thrust_range_lbf(x[:, S.N_RIGID:], x[:, S.H], mach, model.options.tlimit)
+@dataclass
+class Stream:
+    """One streamed topic: its name, type, the publish-rate name of the node (``publish_rate_hz.<rate>``), its
+    template (strings, array lengths), the leaf path of its stamp, and its numbers: ``floats``
+    [(leaf path, [signal columns], [factors])], each value a signal times its factor (a factor of +-1 or a unit
+    factor: exact the same in a batch and a single row)."""
+
+    topic: str
+    msgtype: str
+    rate: str
+    template: dict
+    stamp: str
+    floats: list
 
 
-# ---- the standard messages (REP-103/105, SI): (n,) columns of rows of states, floats of one state ----------
-def pose_enu(x, lat0: float, lon0: float, radius_ft: float) -> tuple:
-    """((east, north, up) m of base_link in odom, quaternion (x, y, z, w)) of states x (n, n_states) or (n_states,)."""
-    lat, lon, h, phi, theta, psi = _columns(x, S.LAT, S.LON, S.H, S.PHI, S.THETA, S.PSI)
-    return (rep103.odom_position_m(lat, lon, h, lat0, lon0, radius_ft),
-            rep103.q_enu_from_flu_parts(phi, theta, psi))
+class StreamMessages:
+    """Every number of the streamed topics of one vehicle, from one row of signals (one implementation for
+    the dynamics node's messages and the library bag's).
+
+    A row of signals is the time, the state ``x``, the model outputs (the evaluation's output row), the
+    inputs ``u``, the gust (ft/s, body axes), then what :func:`rep103.stream_signals` derives from them
+    (compiled: odom pose, FLU velocity, IMU specific force, engine commands).  :meth:`rows` fills rows of a
+    whole run; the node fills one row each step (:attr:`slices` say where each part goes) and calls
+    :meth:`derive`.  :attr:`index` and :attr:`factor` take every float leaf of every stream out of a row
+    at once: ``row[index] * factor``, stream by stream in order (:attr:`spans`).
+    """
+
+    def __init__(self, model, sensor_names):
+        self.model = model
+        self.sensor_names = tuple(sensor_names)
+        self.output_keys = list(model.output_dict(np.zeros((1, model.n_outputs))))
+        n_eng = model.engines.count if model.engines else 0
+        imus = [("cg", T.BASE_LINK, "", False)] + [(n, T.imu_frame(n), f"_s{i + 1}", True)
+                                                    for i, n in enumerate(self.sensor_names)]
+        derived = list(rep103.POSE_SIGNALS) + [f"{name}.a_{axis}" for name, *_ in imus for axis in "xyz"]
+        derived += [f"engine{k + 1}.command" for k in range(n_eng)]
+        parts = [("t", ["t"]), ("x", [f"x.{n}" for n in model.state_names]), ("o", self.output_keys),
+                 ("u", [f"u.{n}" for n in model.input_names]), ("gust", ["gust_u_fps", "gust_v_fps", "gust_w_fps"]),
+                 (_ZERO, [_ZERO]), ("derived", derived)]
+        names, self.slices = [], {}
+        for part, cols in parts:
+            self.slices[part] = slice(len(names), len(names) + len(cols))
+            names += cols
+        self.names = names
+        col = {n: i for i, n in enumerate(names)}
+        self._col = col
+        at = [col[f"x.{n}"] for n in ("lat", "lon", "h", "phi", "theta", "psi")]
+        at += [col[k] for k in ("v_north_fps", "v_east_rel_fps", "v_down_fps", "gravity_fps2")]
+        at += [col[f"n{axis}{suffix}_g"] for _, _, suffix, _ in imus for axis in "xyz"]
+        at += [col[f"u.{n}"] for n in model.input_names[model.n_surfaces:model.n_surfaces + n_eng]]
+        self._at = np.array(at, dtype=np.int64)
+        limits = []
+        for k in range(n_eng):
+            limits += [float(model.input_min[model.n_surfaces + k]), float(model.input_max[model.n_surfaces + k])]
+        self._consts = np.array([0.0, 0.0, float(model.earth.radius_ft)] + [float(b) for *_, b in imus] + limits)
+        self._n_imus, self._n_engines = len(imus), n_eng
+        self.streams = self._streams(imus, n_eng)
+        index, factor, self.spans = [], [], []
+        for s in self.streams:
+            start = len(index)
+            for _, cols, factors in s.floats:
+                index += cols
+                factor += factors
+            self.spans.append(slice(start, len(index)))
+        self.index, self.factor = np.array(index, dtype=np.int64), np.array(factor)
+
+    def set_origin(self, lat0_rad: float, lon0_rad: float) -> None:
+        """Origin of ``odom``: this latitude and longitude, at sea level."""
+        self._consts[rep103.C_LAT0], self._consts[rep103.C_LON0] = float(lat0_rad), float(lon0_rad)
+
+    def derive(self, rows) -> None:
+        """Fill the derived signals of ``rows`` (n, signals) from the rest of each row (compiled)."""
+        rep103.stream_signals(rows, self._at, self._consts, self._n_imus, self._n_engines, self.slices["derived"].start)
+
+    def rows(self, time_s, x, outputs: dict, u, gust=None) -> np.ndarray:
+        """The signal rows (n, signals) of a run: times (n,), states (n, n_states), outputs {name: (n,) or a
+        constant}, inputs (n, n_inputs), gusts (n, 3) (None: none), the derived signals filled."""
+        n = len(time_s)
+        rows = np.zeros((n, len(self.names)))
+        rows[:, self.slices["t"]] = np.asarray(time_s, dtype=float)[:, None]
+        rows[:, self.slices["x"]] = x
+        o = self.slices["o"].start
+        needed = set(self.index.tolist()) | set(self._at.tolist())
+        for j, k in enumerate(self.output_keys):
+            if k in outputs:
+                rows[:, o + j] = outputs[k]
+            elif o + j in needed:
+                raise KeyError(f"the streamed messages need the output {k!r}, not in this run's outputs")
+        rows[:, self.slices["u"]] = u
+        if gust is not None:
+            rows[:, self.slices["gust"]] = gust
+        self.derive(rows)
+        return rows
+
+    def _leaf(self, path, *signals, factor=1.0):
+        return path, [self._col[s] for s in signals], [float(factor)] * len(signals)
+
+    def _streams(self, imus, n_eng) -> list:
+        model, leaf = self.model, self._leaf
+        state = [leaf("sim_time_s", "t")]
+        state += [leaf(f, f"x.{s}" if s in _RIGID_INDEX else s) for f, s in FLIGHT_STATE_SIGNALS.items()]
+        state += [leaf("state_vector", *(f"x.{n}" for n in model.state_names))]
+        state += [leaf(g, g) for g in ("gust_u_fps", "gust_v_fps", "gust_w_fps")]
+        fs = {"header": _header(), "state_vector": [0.0] * model.n_states, "last_rejection": "", "status_message": "",
+              "surfaces_age_s": -1.0, "throttle_age_s": -1.0, "real_time_factor": 0.0, "real_time_factor_target": 0.0}
+        streams = [Stream(T.CLOCK, T.TYPES[T.CLOCK], "clock", {"clock": {"sec": 0, "nanosec": 0}}, "clock", []),
+                   Stream(T.FLIGHT_STATE, T.TYPES[T.FLIGHT_STATE], "state", fs, "header.stamp", state)]
+
+        sensors = model.sensors_bs_bl_wl_in
+        acc = {"header": _header(), "cg": {"name": "cg", "gravity_bias_removed": False},
+               "sensors": [{"name": name, "bs_in": float(loc[0]), "bl_in": float(loc[1]), "wl_in": float(loc[2]),
+                            "gravity_bias_removed": True} for name, loc in zip(self.sensor_names, sensors)]}
+        # Where the CG is now (it moves as a rocket burns).
+        floats = [leaf("cg.bs_in", "xcg_bs_in"), leaf("cg.bl_in", "ycg_bl_in"), leaf("cg.wl_in", "zcg_wl_in")]
+        floats += [leaf(f"cg.n{axis}_g", f"n{axis}_g") for axis in "xyz"]
+        floats += [leaf(f"sensors.{i}.n{axis}_g", f"n{axis}_s{i + 1}_g") for i in range(len(self.sensor_names))
+                   for axis in "xyz"]
+        streams.append(Stream(T.ACCELEROMETERS, T.TYPES[T.ACCELEROMETERS], "accelerometers", acc, "header.stamp",
+                              floats))
+
+        if n_eng:
+            names = list(getattr(model.engines, "names", None) or [f"engine{k + 1}" for k in range(n_eng)])
+            floats = []
+            for k in range(n_eng):
+                e = f"engines.{k}"
+                floats += [leaf(f"{e}.pla_command_deg", f"engine{k + 1}.command"),
+                           leaf(f"{e}.pla_filtered_deg", f"pla{k + 1}_filtered_deg"),
+                           leaf(f"{e}.net_thrust_lbf", f"thrust{k + 1}_lbf"),
+                           leaf(f"{e}.thrust_max_lbf", f"thrust{k + 1}_max_lbf"),
+                           leaf(f"{e}.thrust_min_lbf", f"thrust{k + 1}_min_lbf")]
+            streams.append(Stream(T.ENGINES, T.TYPES[T.ENGINES], "engines",
+                                  {"header": _header(), "engines": [{"name": str(nm)} for nm in names]},
+                                  "header.stamp", floats))
+
+        # The inputs integrated from t on, each in its unit.
+        streams.append(Stream(T.CONTROLS_APPLIED, T.TYPES[T.CONTROLS_APPLIED], "applied",
+                              {"header": _header(""), "names": list(model.input_names),
+                               "values_deg": [0.0] * model.n_inputs}, "header.stamp",
+                              [leaf("values_deg", *(f"u.{n}" for n in model.input_names))]))
+        floats = [leaf(path, name, factor=f) for path, (name, f) in MASS_FIELDS.items()]
+        floats += [leaf("inertia.ixy", _ZERO), leaf("inertia.iyz", _ZERO)]
+        streams.append(Stream(T.MASS, T.TYPES[T.MASS], "mass", {"header": _header(T.STATION_FRAME)}, "header.stamp",
+                              floats))
+
+        pose = [leaf(f"pose.pose.position.{a}", s) for a, s in zip("xyz", rep103.POSE_SIGNALS[:3])]
+        quat = [(a, s) for a, s in zip("xyzw", rep103.POSE_SIGNALS[3:7])]
+        # Inertial body rates, FRD -> FLU (rep103.frd_to_flu).
+        rates = [(a, f"x.{s}", f) for a, s, f in zip("xyz", "pqr", (1.0, -1.0, -1.0))]
+        for name, frame, _, _ in imus:
+            floats = [leaf(f"orientation.{a}", s) for a, s in quat]
+            floats += [leaf(f"angular_velocity.{a}", s, factor=f) for a, s, f in rates]
+            floats += [leaf(f"linear_acceleration.{a}", f"{name}.a_{a}") for a in "xyz"]
+            streams.append(Stream(T.imu_topic(name), T.IMU_TYPE, "imu", {"header": _header(frame)}, "header.stamp",
+                                  floats))
+        floats = pose + [leaf(f"pose.pose.orientation.{a}", s) for a, s in quat]
+        floats += [leaf(f"twist.twist.linear.{a}", s) for a, s in zip("xyz", rep103.POSE_SIGNALS[7:])]
+        floats += [leaf(f"twist.twist.angular.{a}", s, factor=f) for a, s, f in rates]
+        streams.append(Stream(T.ODOMETRY, T.TYPES[T.ODOMETRY], "odometry",
+                              {"header": _header(T.ODOM), "child_frame_id": T.BASE_LINK}, "header.stamp", floats))
+        tf = {"transforms": [{"header": _header(T.ODOM), "child_frame_id": T.BASE_LINK}]}
+        floats = [leaf(f"transforms.0.transform.translation.{a}", s) for a, s in zip("xyz", rep103.POSE_SIGNALS[:3])]
+        floats += [leaf(f"transforms.0.transform.rotation.{a}", s) for a, s in quat]
+        streams.append(Stream(T.TF, T.TYPES[T.TF], "tf", tf, "transforms.0.header.stamp", floats))
+        return streams
+
+    def columns(self, rows) -> list:
+        """For each stream, {leaf path: (n,) or (n, count) values} of the signal rows (n, signals)."""
+        values = rows[:, self.index] * self.factor
+        out = []
+        for s, span in zip(self.streams, self.spans):
+            cols, j = {}, span.start
+            for path, idx, _ in s.floats:
+                cols[path] = values[:, j] if len(idx) == 1 and not _is_array(s, path) else values[:, j:j + len(idx)]
+                j += len(idx)
+            out.append(cols)
+        return out
 
 
-def odometry_fields(x, outputs, pose) -> dict:
-    """nav_msgs/Odometry leaf path -> value(s): pose in odom; Earth-relative velocity (m/s) and inertial body
-    rates (rad/s) in base_link (FLU) axes."""
-    phi, theta, psi, p, q, r = _columns(x, S.PHI, S.THETA, S.PSI, S.P, S.Q, S.R)
-    pos, quat = pose
-    keys = ("v_north_fps", "v_east_rel_fps", "v_down_fps")
-    if np.ndim(x) == 1:
-        v_ned = np.array([float(outputs[k]) for k in keys])
-    else:
-        v_ned = np.stack([np.broadcast_to(np.asarray(outputs[k], dtype=float), (len(x),)) for k in keys], axis=-1)
-    v_frd = np.matmul(t_bv(phi, theta, psi), v_ned[..., None])[..., 0].T
-    lin = rep103.frd_to_flu(v_frd * FT_M)
-    ang = rep103.frd_to_flu((p, q, r))
-    out = {}
-    for k, axis in enumerate("xyz"):
-        out[f"pose.pose.position.{axis}"] = pos[k]
-        out[f"twist.twist.linear.{axis}"] = lin[k]
-        out[f"twist.twist.angular.{axis}"] = ang[k]
-    for k, axis in enumerate("xyzw"):
-        out[f"pose.pose.orientation.{axis}"] = quat[k]
-    return out
-
-
-def imu_fields(x, outputs, pose, sensor_names) -> list:
-    """[(Imu topic, frame, {leaf path: value(s)})] at the CG (frame base_link) and at each accelerometer sensor:
-    attitude in odom, body rates (FLU, rad/s), specific force (FLU, m/s^2, the 1 g bias restored: an IMU
-    measures it)."""
-    w = rep103.frd_to_flu(_columns(x, S.P, S.Q, S.R))
-    _, quat = pose
-    g = outputs["gravity_fps2"]
-    specs = [("cg", T.BASE_LINK, "", False)]
-    specs += [(n, T.imu_frame(n), f"_s{i + 1}", True) for i, n in enumerate(sensor_names)]
-    out = []
-    for name, frame, suffix, bias_removed in specs:
-        a = rep103.specific_force_flu_mps2(*(outputs[f"n{ax}{suffix}_g"] for ax in "xyz"), g, bias_removed)
-        cols = {}
-        for k, axis in enumerate("xyz"):
-            cols[f"angular_velocity.{axis}"] = w[k]
-            cols[f"linear_acceleration.{axis}"] = a[k]
-        for k, axis in enumerate("xyzw"):
-            cols[f"orientation.{axis}"] = quat[k]
-        out.append((T.imu_topic(name), frame, cols))
-    return out
+def _is_array(stream, path) -> bool:
+    return isinstance(stream.template.get(path), list)
 
 
 def static_transforms(sensor_names, sensor_offsets_ft) -> list:
@@ -186,29 +294,8 @@ def static_transforms(sensor_names, sensor_offsets_ft) -> list:
     return items
 
 
-def mass_fields(outputs) -> dict:
-    """geometry_msgs/Inertia fields (SI) of the mass properties in ``outputs`` (model outputs, arrays or floats).
-
-    m (kg); com: the CG in the station-datum frame (:data:`topics.STATION_FRAME`, FLU, m); the inertia tensor
-    about the CG in FLU axes (kg m^2; FRD -> FLU leaves ixx, iyy, izz and the tensor's xz element, which is the
-    report's Ixz, eq. 2.10).  They change as propellant burns.
-    """
-    inertia = SLUG_KG * FT_M ** 2
-    o = {k: outputs[k] for k in _MASS_OUTPUTS}
-    zero = np.zeros_like(o["mass_slug"]) if np.ndim(o["mass_slug"]) else 0.0
-    return {"inertia.m": o["mass_slug"] * SLUG_KG, "inertia.com.x": -o["xcg_bs_in"] * IN_M,
-            "inertia.com.y": -o["ycg_bl_in"] * IN_M, "inertia.com.z": o["zcg_wl_in"] * IN_M,
-            "inertia.ixx": o["ixx_slugft2"] * inertia, "inertia.iyy": o["iyy_slugft2"] * inertia,
-            "inertia.izz": o["izz_slugft2"] * inertia, "inertia.ixz": o["ixz_slugft2"] * inertia,
-            "inertia.ixy": zero, "inertia.iyz": zero}
-
-
-_MASS_OUTPUTS = ("mass_slug", "xcg_bs_in", "ycg_bl_in", "zcg_wl_in", "ixx_slugft2", "iyy_slugft2", "izz_slugft2",
-                 "ixz_slugft2")
-
-
 def mass_from_fields(m, com, ixx, iyy, izz, ixz) -> dict:
-    """The time-history names (core units) of geometry_msgs/Inertia values: the inverse of :func:`mass_fields`."""
+    """The time-history names (core units) of geometry_msgs/Inertia values: the inverse of :data:`MASS_FIELDS`."""
     inertia = SLUG_KG * FT_M ** 2
     return {"mass_slug": np.asarray(m) / SLUG_KG, "xcg_bs_in": -np.asarray(com[0]) / IN_M,
             "ycg_bl_in": -np.asarray(com[1]) / IN_M, "zcg_wl_in": np.asarray(com[2]) / IN_M,
@@ -269,82 +356,22 @@ def time_history_tables(th, scenario, aircraft: int = 0, clock: bool = False, co
                              for parent, child, pos, q in static_transforms(sensors, model.sensor_offsets_ft)]}
     tables.append(TopicTable(T.TF_STATIC, T.TYPES[T.TF_STATIC], static, {}, ns[:1]))
 
-    if clock:
-        tables.append(TopicTable(T.CLOCK, T.TYPES[T.CLOCK], {"clock": {"sec": 0, "nanosec": 0}},
-                                 {"clock.sec": stamp["header.stamp.sec"],
-                                  "clock.nanosec": stamp["header.stamp.nanosec"]}, ns))
-
-    fs = {"header": _header(), "state_vector": [0.0] * model.n_states, "last_rejection": "",
-          "surfaces_age_s": -1.0, "throttle_age_s": -1.0, "real_time_factor": 0.0, "real_time_factor_target": 0.0}
-    cols = dict(stamp)
-    cols["sim_time_s"] = np.asarray(th.time_s, dtype=float)
-    cols["step"] = steps
-    cols.update(flight_state_fields(x, outs))
-    cols["state_vector"] = x
-    # Gusts are not kept in a TimeHistory; with turbulence off they are zero, which the template says.
-    tables.append(TopicTable(T.FLIGHT_STATE, T.TYPES[T.FLIGHT_STATE], fs, cols, ns))
-
-    cg = [np.broadcast_to(np.asarray(outs[k], dtype=float), (n,)) for k in ("xcg_bs_in", "ycg_bl_in", "zcg_wl_in")]
-    acc = {"header": _header(),
-           "cg": {"name": "cg", "bs_in": float(cg[0][0]), "bl_in": float(cg[1][0]), "wl_in": float(cg[2][0]),
-                  "gravity_bias_removed": False},
-           "sensors": [{"name": name, "bs_in": float(loc[0]), "bl_in": float(loc[1]), "wl_in": float(loc[2]),
-                        "gravity_bias_removed": True}
-                       for name, loc in zip(sensors, model.sensors_bs_bl_wl_in)]}
-    cols = dict(stamp)
-    cols["cg.bs_in"], cols["cg.bl_in"], cols["cg.wl_in"] = cg
-    for axis in "xyz":
-        cols[f"cg.n{axis}_g"] = outs[f"n{axis}_g"]
-        for k in range(len(acc["sensors"])):
-            cols[f"sensors.{k}.n{axis}_g"] = outs[f"n{axis}_s{k + 1}_g"]
-    tables.append(TopicTable(T.ACCELEROMETERS, T.TYPES[T.ACCELEROMETERS], acc, cols, ns))
-
-    engines = model.engines
-    if engines is not None and engines.count:
-        tmax, tmin = engine_thrust_ranges(model, x, outs["mach"])
-        command = engine_commands(model, th.inputs[:, aircraft, :])
-        names = list(getattr(engines, "names", None) or [f"engine{k + 1}" for k in range(engines.count)])
-        eng = {"header": _header(), "engines": [{"name": str(nm)} for nm in names]}
-        cols = dict(stamp)
-        for k in range(engines.count):
-            cols[f"engines.{k}.pla_command_deg"] = command[:, k]
-            cols[f"engines.{k}.pla_filtered_deg"] = outs[f"pla{k + 1}_filtered_deg"]
-            cols[f"engines.{k}.net_thrust_lbf"] = outs[f"thrust{k + 1}_lbf"]
-            cols[f"engines.{k}.thrust_max_lbf"] = tmax[:, k]
-            cols[f"engines.{k}.thrust_min_lbf"] = tmin[:, k]
-        tables.append(TopicTable(T.ENGINES, T.TYPES[T.ENGINES], eng, cols, ns))
-
-    applied = {"header": _header(""), "names": list(model.input_names), "values_deg": [0.0] * model.n_inputs}
-    tables.append(TopicTable(T.CONTROLS_APPLIED, T.TYPES[T.CONTROLS_APPLIED], applied,
-                             dict(stamp, values_deg=th.inputs[:, aircraft, :]), ns))
-
-    tables.append(TopicTable(T.MASS, T.TYPES[T.MASS], {"header": _header(T.STATION_FRAME)},
-                             dict(stamp, **{k: np.broadcast_to(v, (n,)) for k, v in mass_fields(outs).items()}),
-                             ns))
-
-    # The odom origin is the run's first latitude and longitude, as the node sets it at its reset.
-    pose = pose_enu(x, float(x[0, S.LAT]), float(x[0, S.LON]), float(model.earth.radius_ft)) if n else None
-    if n:
-        for topic, frame, cols in imu_fields(x, outs, pose, sensors):
-            tables.append(TopicTable(topic, T.IMU_TYPE, {"header": _header(frame)}, dict(stamp, **_full(cols, n)),
-                                     ns))
-        tables.append(TopicTable(T.ODOMETRY, T.TYPES[T.ODOMETRY], {"header": _header(T.ODOM), "child_frame_id": T.BASE_LINK},
-                                 dict(stamp, **odometry_fields(x, outs, pose)), ns))
-        pos, q = pose
-        tf = {"transforms": [{"header": _header(T.ODOM), "child_frame_id": T.BASE_LINK}]}
-        cols = {f"transforms.0.{k}": v for k, v in stamp.items()}
-        cols.update({f"transforms.0.transform.translation.{a}": pos[k] for k, a in enumerate("xyz")})
-        cols.update({f"transforms.0.transform.rotation.{a}": q[k] for k, a in enumerate("xyzw")})
-        tables.append(TopicTable(T.TF, T.TYPES[T.TF], tf, cols, ns))
+    program = StreamMessages(model, sensors)
+    if n:       # the odom origin is the run's first latitude and longitude, as the node sets it at its reset
+        program.set_origin(x[0, S.LAT], x[0, S.LON])
+    rows = program.rows(th.time_s, x, outs, th.inputs[:, aircraft, :])
+    for s, cols in zip(program.streams, program.columns(rows)):
+        if s.topic == T.CLOCK and not clock:
+            continue
+        numbers = {f"{s.stamp}.sec": stamp["header.stamp.sec"], f"{s.stamp}.nanosec": stamp["header.stamp.nanosec"]}
+        if s.topic == T.FLIGHT_STATE:
+            numbers["step"] = steps
+        # Gusts are not kept in a TimeHistory: zero, right with turbulence off.
+        tables.append(TopicTable(s.topic, s.msgtype, s.template, dict(numbers, **cols), ns))
 
     if commands:
         tables += _command_tables(th, model, stamp, ns, aircraft)
     return tables
-
-
-def _full(columns: dict, n: int) -> dict:
-    """Each column as n float values (a constant output is one number)."""
-    return {k: np.broadcast_to(np.asarray(v, dtype=float), (n,)) for k, v in columns.items()}
 
 
 def _command_tables(th, model, stamp, ns, aircraft):

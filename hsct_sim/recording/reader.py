@@ -225,7 +225,7 @@ def _time_histories(log: LogData) -> dict:
             return g
         out.update(aligned(topic, eng))
     for topic in log.topics_of_type("/InertiaStamped")[:1]:
-        # SI fields, then mass_slug, xcg_bs_in, ..., ixz_slugft2 (the inverse of recording.messages.mass_fields)
+        # SI fields, then mass_slug, xcg_bs_in, ..., ixz_slugft2 (the inverse of recording.messages.MASS_FIELDS)
         si = aligned(topic, lambda m0: {
             "m": lambda m: m.inertia.m, "x": lambda m: m.inertia.com.x, "y": lambda m: m.inertia.com.y,
             "z": lambda m: m.inertia.com.z,

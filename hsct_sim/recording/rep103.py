@@ -15,8 +15,11 @@ Quaternions are (x, y, z, w) as geometry_msgs has them.
 from __future__ import annotations
 
 import numpy as np
+from numba.extending import register_jitable
 
+from ..core.compiled import kernel
 from ..core.units import FT_M
+from ..vehicle.model_kernel import t_bv_into
 
 # Constant rotations, each mapping vector components from the second frame to the first.
 R_ENU_FROM_NED = np.array([[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]])
@@ -78,17 +81,10 @@ def matrix_from_quaternion(q) -> np.ndarray:
     ])
 
 
-def _cos_sin(*angles) -> tuple:
-    """(cosines, sines) of the angles: floats of floats (one NumPy call each, the same values as on arrays),
-    arrays of arrays."""
-    if np.ndim(angles[0]) == 0:
-        a = np.array(angles, dtype=float)
-        return np.cos(a).tolist(), np.sin(a).tolist()
-    return [np.cos(a) for a in angles], [np.sin(a) for a in angles]
-
-
+@register_jitable
 def _q_ned_from_frd_parts(phi, theta, psi) -> tuple:
-    (cr, cp, cy), (sr, sp, sy) = _cos_sin(phi / 2, theta / 2, psi / 2)
+    cr, cp, cy = np.cos(phi / 2), np.cos(theta / 2), np.cos(psi / 2)
+    sr, sp, sy = np.sin(phi / 2), np.sin(theta / 2), np.sin(psi / 2)
     return (sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy, cr * cp * sy - sr * sp * cy,
             cr * cp * cy + sr * sp * sy)
 
@@ -101,18 +97,18 @@ def q_ned_from_frd(phi, theta, psi) -> np.ndarray:
 _K = float(np.sqrt(0.5))
 
 
+@register_jitable
 def q_enu_from_flu_parts(phi, theta, psi) -> tuple:
-    """(x, y, z, w), w >= 0, of base_link (FLU) in odom (ENU), each a float of float angles or an array of arrays.
+    """(x, y, z, w), w >= 0, of base_link (FLU) in odom (ENU), each a float of float angles or an array of arrays
+    (also in compiled code: :func:`stream_signals`).
 
     The product Q_ENU_TO_NED q_ned_from_frd Q_FLU_TO_FRD written out: with q_ned_from_frd = (a, b, c, d),
     sqrt(1/2) (-(a + b), b - a, c - d, -(c + d)).
     """
     a, b, c, d = _q_ned_from_frd_parts(phi, theta, psi)
-    q = (-_K * (a + b), _K * (b - a), _K * (c - d), -_K * (c + d))
-    if np.ndim(q[3]) == 0:
-        return tuple(-v for v in q) if q[3] < 0 else q
-    negative = q[3] < 0
-    return tuple(np.where(negative, -v, v) for v in q)
+    w = -_K * (c + d)
+    sign = 1.0 - 2.0 * (w < 0)           # the same quaternion with w >= 0 (a product with +-1 is exact)
+    return -_K * (a + b) * sign, _K * (b - a) * sign, _K * (c - d) * sign, w * sign
 
 
 def q_enu_from_flu(phi, theta, psi) -> np.ndarray:
@@ -121,6 +117,7 @@ def q_enu_from_flu(phi, theta, psi) -> np.ndarray:
     return np.stack(q_enu_from_flu_parts(*(np.asarray(v, dtype=float) for v in (phi, theta, psi))), axis=-1)
 
 
+@register_jitable
 def odom_position_m(lat, lon, h_ft, lat0, lon0, radius_ft) -> tuple:
     """(east, north, up) in metres of the aircraft in ``odom`` (local tangent plane, see module docstring);
     floats of floats, arrays of arrays."""
@@ -129,6 +126,7 @@ def odom_position_m(lat, lon, h_ft, lat0, lon0, radius_ft) -> tuple:
     return east * FT_M, north * FT_M, h_ft * FT_M
 
 
+@register_jitable
 def frd_to_flu(v) -> tuple:
     """A body-axis vector (its components first: (3,) or (3, n)) from FRD to FLU components (same vector, same units)."""
     return v[0], -v[1], -v[2]
@@ -140,6 +138,7 @@ def sensor_offset_flu_m(offset_frd_ft) -> tuple:
     return float(x * FT_M), float(y * FT_M), float(z * FT_M)
 
 
+@register_jitable
 def specific_force_flu_mps2(nx_g, ny_g, nz_up_g, g_fps2, bias_removed: bool) -> tuple:
     """Accelerometer load factors (report convention: x fwd, y right, z UP, g) as specific force in FLU m/s^2.
 
@@ -149,3 +148,52 @@ def specific_force_flu_mps2(nx_g, ny_g, nz_up_g, g_fps2, bias_removed: bool) -> 
     g_mps2 = g_fps2 * FT_M
     nz_full = nz_up_g + (1.0 if bias_removed else 0.0)
     return nx_g * g_mps2, -ny_g * g_mps2, nz_full * g_mps2
+
+
+#: The signals :func:`stream_signals` derives for each row, in order (per IMU and per engine after these).
+POSE_SIGNALS = ("odom_east_m", "odom_north_m", "odom_up_m", "q_x", "q_y", "q_z", "q_w",
+                "v_flu_x_mps", "v_flu_y_mps", "v_flu_z_mps")
+# Where stream_signals finds its inputs in a row (the indices ``at`` holds, in this order) and its constants.
+(AT_LAT, AT_LON, AT_H, AT_PHI, AT_THETA, AT_PSI, AT_V_NORTH, AT_V_EAST_REL, AT_V_DOWN, AT_GRAVITY, AT_IMUS) = range(11)
+C_LAT0, C_LON0, C_RADIUS, C_IMUS = range(4)
+
+
+@kernel("void(float64[:, :], int64[:], float64[:], int64, int64, int64)")
+def stream_signals(rows, at, consts, n_imus, n_engines, first):
+    """The ROS views of each row of signals, into the row from column ``first`` on (:data:`POSE_SIGNALS`, then
+    each IMU's specific force, FLU m/s^2, then each engine's command): base_link's position in odom
+    (:func:`odom_position_m`) and attitude (:func:`q_enu_from_flu_parts`), its Earth-relative velocity in FLU
+    (T_BV of eq. [RH 2.2] applied to the NED velocity), the IMUs' specific force
+    (:func:`specific_force_flu_mps2`), each engine's command (its input within its limits).
+
+    ``at`` (int64): the columns of the inputs (``AT_*``; then nx, ny, nz of each IMU, then each engine input);
+    ``consts``: the odom origin (lat0, lon0 rad) and Earth radius (ft) (``C_*``), then each IMU's 1 if its n_z
+    has the 1 g bias removed, then each engine input's (min, max).
+    """
+    tbv = np.empty((3, 3))
+    for i in range(rows.shape[0]):
+        r = rows[i]
+        lat, lon, h = r[at[AT_LAT]], r[at[AT_LON]], r[at[AT_H]]
+        phi, theta, psi = r[at[AT_PHI]], r[at[AT_THETA]], r[at[AT_PSI]]
+        e, n, u = odom_position_m(lat, lon, h, consts[C_LAT0], consts[C_LON0], consts[C_RADIUS])
+        qx, qy, qz, qw = q_enu_from_flu_parts(phi, theta, psi)
+        t_bv_into(phi, theta, psi, tbv)
+        vn, ve, vd = r[at[AT_V_NORTH]], r[at[AT_V_EAST_REL]], r[at[AT_V_DOWN]]
+        v_frd = np.empty(3)
+        for k in range(3):
+            v_frd[k] = (tbv[k, 0] * vn + tbv[k, 1] * ve + tbv[k, 2] * vd) * FT_M
+        vx, vy, vz = frd_to_flu(v_frd)
+        c = first
+        for value in (e, n, u, qx, qy, qz, qw, vx, vy, vz):
+            r[c] = value
+            c += 1
+        g = r[at[AT_GRAVITY]]
+        for k in range(n_imus):
+            j = AT_IMUS + 3 * k
+            ax, ay, az = specific_force_flu_mps2(r[at[j]], r[at[j + 1]], r[at[j + 2]], g, consts[C_IMUS + k] != 0.0)
+            r[c], r[c + 1], r[c + 2] = ax, ay, az
+            c += 3
+        for k in range(n_engines):
+            lo, hi = consts[C_IMUS + n_imus + 2 * k], consts[C_IMUS + n_imus + 2 * k + 1]
+            r[c] = min(max(r[at[AT_IMUS + 3 * n_imus + k]], lo), hi)
+            c += 1

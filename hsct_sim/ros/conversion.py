@@ -1,7 +1,7 @@
 """Arrays <-> messages for the dynamics node (message classes only; no node, no rclpy graph).
 
-The numbers of every message come from :mod:`hsct_sim.recording.messages`, which builds the library
-bag's messages too (one mapping of each); this module puts them into rclpy message objects.
+The numbers of every streamed message come from :mod:`hsct_sim.recording.messages`, which builds the
+library bag's messages too (one mapping of each); this module writes them as the node's CDR bytes.
 Frame names (see :mod:`hsct_sim.recording.rep103` and hsct_msgs_py/README.md):
 ``odom`` (ENU), ``odom_ned`` (NED), ``base_link`` (FLU at the CG), ``base_link_frd`` (FRD at the CG),
 ``<sensor>_imu_link`` (FLU at an accelerometer sensor, parallel to base_link).
@@ -14,9 +14,7 @@ import numpy as np
 from builtin_interfaces.msg import Time
 from geometry_msgs.msg import InertiaStamped, TransformStamped
 from hsct_msgs.msg import (
-    AccelerometerReading,
     Accelerometers,
-    Engine,
     EngineState,
     FlightState,
     NamedInputs,
@@ -25,6 +23,7 @@ from hsct_msgs.msg import (
     VehicleInfo,
 )
 from nav_msgs.msg import Odometry
+from rclpy.serialization import deserialize_message
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Imu
 from tf2_msgs.msg import TFMessage
@@ -34,9 +33,6 @@ from ..recording import cdr
 from ..recording import messages as M
 from ..recording import topics as T
 from ..recording.msgdefs import schema_text
-from ..recording.topics import BASE_LINK, ODOM
-
-BASE_LINK_FRD = T.BODY_FRAME
 
 
 def stamp(t_s: float) -> Time:
@@ -103,154 +99,91 @@ def command_values(msg) -> tuple[list, list]:
     return list(msg.names), list(msg.values_deg)
 
 
-def _stamp_leaves(t_s: float, prefix: str = "header.stamp") -> dict:
-    """{prefix.sec, prefix.nanosec} of a simulation time (s, >= 0), to the nanosecond, as :func:`stamp`."""
-    ns = int(round(float(t_s) * 1e9))
-    sec, nanosec = _STAMP_KEYS.get(prefix) or _STAMP_KEYS.setdefault(prefix, (f"{prefix}.sec", f"{prefix}.nanosec"))
-    return {sec: ns // 1_000_000_000, nanosec: ns % 1_000_000_000}
-
-
-_STAMP_KEYS = {}
-
-
-def _fill(msg, leaves: dict) -> None:
-    """Set each leaf path ('a.b.c', 'sensors.0.nx_g') of an rclpy message to its value."""
-    for path, value in leaves.items():
-        obj = msg
-        *head, leaf = path.split(".")
-        for p in head:
-            obj = obj[int(p)] if p.isdigit() else getattr(obj, p)
-        setattr(obj, leaf, value)
-
-
-def _type_name(cls) -> str:
-    return f"{cls.__module__.split('.')[0]}/msg/{cls.__name__}"
+def _ros_class(msgtype: str):
+    return {T.TYPES[T.FLIGHT_STATE]: FlightState, T.TYPES[T.ACCELEROMETERS]: Accelerometers,
+            T.TYPES[T.ENGINES]: EngineState, T.TYPES[T.CONTROLS_APPLIED]: NamedInputs, T.TYPES[T.MASS]: InertiaStamped,
+            T.IMU_TYPE: Imu, T.TYPES[T.ODOMETRY]: Odometry, T.TYPES[T.TF]: TFMessage, T.TYPES[T.CLOCK]: Clock}[msgtype]
 
 
 class MessageFactory:
     """Builds every message the dynamics node publishes from the engine's arrays.
 
-    Each message is a template (its strings and array lengths: frames, names) and the leaves of this step
-    ({leaf path: number}, from :mod:`hsct_sim.recording.messages`).  With ``encoded=True`` a method returns
-    the message's CDR bytes for ``Publisher.publish``: the template is serialized once per topic
-    (:func:`hsct_sim.recording.cdr.layout`) and each step's numbers are written into it
-    (:class:`~hsct_sim.recording.cdr.RowWriter`), the same bytes rclpy would make of the message object
-    (tests/test_ros_layer_pure.py) at a fraction of the cost.  Otherwise it returns the rclpy message.
+    The streamed topics (clock, state, accelerometers, engines, applied inputs, mass, IMUs, odometry, /tf)
+    are :class:`hsct_sim.recording.messages.StreamMessages`' streams, the library bag's mapping: each step
+    :meth:`load` fills one row of signals (the derived ones compiled) and takes every float leaf of every
+    stream out of it at once; :meth:`encoded` gives a stream's CDR bytes for ``Publisher.publish``, its
+    template serialized once (:func:`hsct_sim.recording.cdr.layout`) and rewritten in place
+    (:class:`~hsct_sim.recording.cdr.RowWriter`): the same bytes rclpy makes of the message object
+    (tests/ros/test_node_messages.py).  :meth:`decoded` is the rclpy message of those bytes.
     """
 
     def __init__(self, scenario, sensor_names=()):
         self.scenario = scenario
         self.model = scenario.model
         self.sensor_names = tuple(sensor_names)
-        self.radius_ft = float(self.model.earth.radius_ft)
-        self.lat0 = self.lon0 = 0.0
-        n_eng = self.model.engines.count if self.model.engines else 0
-        self.engine_names = tuple(self.model.engines.names) if n_eng else ()
-        self.n_surfaces = self.model.n_surfaces
         self.input_names = [str(n) for n in self.model.input_names]
+        self.program = M.StreamMessages(self.model, self.sensor_names)
+        self.streams = self.program.streams
+        self._row = np.zeros(len(self.program.names))
+        self._rows = self._row[None, :]
+        sl = self.program.slices
+        self._t, self._x, self._o, self._u, self._gust = sl["t"], sl["x"], sl["o"], sl["u"], sl["gust"]
+        self._spans = self.program.spans
+        self._stamp_keys = [(f"{st.stamp}.sec", f"{st.stamp}.nanosec") for st in self.streams]
+        self._state = next(i for i, st in enumerate(self.streams) if st.topic == T.FLIGHT_STATE)
+        fs = self.streams[self._state].template
+        self._status_defaults = {n: fs.get(n, 0) for n in M.STATUS_FIELDS}
         self._writers = {}
-        self._commands_of = (None, [])
-        self._engine_keys = [tuple(f"engines.{i}.{f}" for f in ("pla_command_deg", "pla_filtered_deg", "net_thrust_lbf",
-                                                               "thrust_max_lbf", "thrust_min_lbf"))
-                             + (f"pla{i + 1}_filtered_deg", f"thrust{i + 1}_lbf") for i in range(n_eng)]
+        self._values = self._sec = self._nanosec = None
 
     def set_origin(self, x) -> None:
         """Origin of ``odom``: the latitude and longitude of this state, at sea level."""
-        self.lat0, self.lon0 = float(x[S.LAT]), float(x[S.LON])
+        self.program.set_origin(x[S.LAT], x[S.LON])
 
-    def _make(self, cls, setup, leaves: dict, encoded: bool, key=()):
-        """The message ``cls`` with ``setup`` (its template) applied and ``leaves`` filled: an rclpy
-        message, or its CDR bytes (``encoded``; one writer per type and template ``key``)."""
-        if encoded:
-            writer = self._writers.get((cls, key))
-            if writer is not None:
-                return writer.bytes(leaves)
-        msg = cls()
-        setup(msg)
-        _fill(msg, leaves)
-        if not encoded:
-            return msg
+    def load(self, t, x, u, outputs_row, gust=(0.0, 0.0, 0.0)) -> None:
+        """This step's numbers: time (s, >= 0), state (n_states,), held inputs (n_inputs,), the evaluation's
+        output row (:meth:`~hsct_sim.vehicle.model.Evaluation.output_row`), gust (ft/s, body axes)."""
+        row = self._row
+        row[self._t] = t
+        row[self._x], row[self._o], row[self._u], row[self._gust] = x, outputs_row, u, gust
+        self.program.derive(self._rows)
+        self._values = row[self.program.index] * self.program.factor
+        ns = int(round(float(t) * 1e9))
+        self._sec, self._nanosec = ns // 1_000_000_000, ns % 1_000_000_000
+
+    def encoded(self, i: int, k: int = 0, status: dict | None = None) -> bytes:
+        """CDR bytes of stream ``i`` (:attr:`streams`) at the loaded step; the flight state's step ``k`` and
+        node ``status`` (:data:`~hsct_sim.recording.messages.STATUS_FIELDS` and texts; missing ones: the
+        library's values)."""
+        sec, nanosec = self._stamp_keys[i]
+        numbers = {sec: self._sec, nanosec: self._nanosec}
+        key = i
+        if i == self._state:
+            status = status or {}
+            key = (i,) + tuple(str(status.get(n, "")) for n in M.STATUS_TEXTS)
+            numbers["step"] = int(k)
+            numbers.update(self._status_defaults)
+            numbers.update((n, v) for n, v in status.items() if n not in M.STATUS_TEXTS)
+        writer = self._writers.get(key)
+        if writer is None:
+            writer = self._writer(i, key, numbers)
+        return writer.bytes(self._values[self._spans[i]], numbers)
+
+    def decoded(self, i: int, k: int = 0, status: dict | None = None):
+        """Stream ``i``'s rclpy message at the loaded step (:meth:`encoded`, deserialized)."""
+        return deserialize_message(self.encoded(i, k, status), _ros_class(self.streams[i].msgtype))
+
+    def _writer(self, i, key, numbers) -> cdr.RowWriter:
+        stream = self.streams[i]
+        template = dict(stream.template)
+        if i == self._state:
+            template.update(zip(M.STATUS_TEXTS, key[1:]))
         if len(self._writers) > 64:          # templates that change (status texts): keep the recent ones
             self._writers.clear()
-        types = cdr.parse_schema(_type_name(cls), schema_text(_type_name(cls)))
-        writer = self._writers[(cls, key)] = cdr.RowWriter(cdr.layout(types, _type_name(cls), msg), leaves)
-        return writer.bytes(leaves)
-
-    # ---- hsct_msgs ----------------------------------------------------------------------------
-    _STATUS_TEXTS = ("last_rejection", "status_message")
-
-    def flight_state(self, t, k, x, o, gust, status: dict, encoded: bool = False):
-        leaves = _stamp_leaves(t)
-        leaves["sim_time_s"] = float(t)
-        leaves["step"] = int(k)
-        leaves.update(M.flight_state_fields(x, o))
-        leaves["state_vector"] = np.asarray(x, dtype=float).tolist()
-        leaves["gust_u_fps"], leaves["gust_v_fps"], leaves["gust_w_fps"] = np.asarray(gust, dtype=float).tolist()
-        texts = tuple(str(status.get(n, "")) for n in self._STATUS_TEXTS)
-        leaves.update((n, v) for n, v in status.items() if n not in self._STATUS_TEXTS)
-
-        def setup(m):
-            m.header.frame_id = BASE_LINK_FRD
-            m.last_rejection, m.status_message = texts
-        return self._make(FlightState, setup, leaves, encoded, texts)
-
-    def accelerometers(self, t, o, encoded: bool = False):
-        leaves = _stamp_leaves(t)
-        # Where the CG is now (it moves as a rocket burns).
-        leaves["cg.bs_in"], leaves["cg.bl_in"], leaves["cg.wl_in"] = o["xcg_bs_in"], o["ycg_bl_in"], o["zcg_wl_in"]
-        for axis in "xyz":
-            leaves[f"cg.n{axis}_g"] = o[f"n{axis}_g"]
-            for i in range(len(self.sensor_names)):
-                leaves[f"sensors.{i}.n{axis}_g"] = o[f"n{axis}_s{i + 1}_g"]
-
-        def setup(m):
-            m.header.frame_id = BASE_LINK_FRD
-            m.cg = AccelerometerReading(name="cg", gravity_bias_removed=False)
-            locs = self.model.sensors_bs_bl_wl_in
-            m.sensors = [AccelerometerReading(name=name, bs_in=float(locs[i][0]), bl_in=float(locs[i][1]),
-                                              wl_in=float(locs[i][2]), gravity_bias_removed=True)
-                         for i, name in enumerate(self.sensor_names)]
-        return self._make(Accelerometers, setup, leaves, encoded)
-
-    def engines(self, t, x, u, o, encoded: bool = False):
-        leaves = _stamp_leaves(t)
-        if self.engine_names:
-            tmax, tmin = M.engine_thrust_ranges(self.model, x[None, :], [o["mach"]])
-            tmax, tmin = tmax[0].tolist(), tmin[0].tolist()
-            cmd = self._engine_commands(u)
-            for i, (command, filtered, thrust, high, low, pla, net) in enumerate(self._engine_keys):
-                leaves[command], leaves[filtered] = cmd[i], o[pla]
-                leaves[thrust], leaves[high], leaves[low] = o[net], tmax[i], tmin[i]
-
-        def setup(m):
-            m.header.frame_id = BASE_LINK_FRD
-            m.engines = [Engine(name=str(n)) for n in self.engine_names]
-        return self._make(EngineState, setup, leaves, encoded)
-
-    def _engine_commands(self, u) -> list:
-        """M.engine_commands of the held inputs, worked out again only when they change (a command)."""
-        key = np.asarray(u, dtype=float).tobytes()
-        if key != self._commands_of[0]:
-            self._commands_of = (key, M.engine_commands(self.model, u).tolist())
-        return self._commands_of[1]
-
-    def mass(self, t, o, encoded: bool = False):
-        """Mass, CG and inertia now (geometry_msgs/InertiaStamped, SI; see recording.messages.mass_fields)."""
-        leaves = _stamp_leaves(t)
-        leaves.update(M.mass_fields(o))
-
-        def setup(m):
-            m.header.frame_id = T.STATION_FRAME
-        return self._make(InertiaStamped, setup, leaves, encoded)
-
-    def applied(self, t, u, encoded: bool = False):
-        """The inputs integrated from t on (NamedInputs, each in its unit)."""
-        leaves = _stamp_leaves(t)
-        leaves["values_deg"] = np.asarray(u, dtype=float).tolist()
-
-        def setup(m):
-            m.names = self.input_names
-        return self._make(NamedInputs, setup, leaves, encoded)
+        types = cdr.parse_schema(stream.msgtype, schema_text(stream.msgtype))
+        layout = cdr.layout(types, stream.msgtype, template)
+        writer = self._writers[key] = cdr.RowWriter(layout, [path for path, _, _ in stream.floats], list(numbers))
+        return writer
 
     def vehicle_info(self, t, lockstep: bool, o: dict | None = None) -> VehicleInfo:
         """The vehicle and run; weight and CG those of the outputs ``o`` of the current state if given
@@ -274,40 +207,6 @@ class MessageFactory:
         return msg
 
     # ---- standard messages (REP-103/105, SI) --------------------------------------------------------
-    def _pose(self, x):
-        return M.pose_enu(x, self.lat0, self.lon0, self.radius_ft)
-
-    def odometry(self, t, x, o, pose=None, encoded: bool = False):
-        leaves = _stamp_leaves(t)
-        leaves.update(M.odometry_fields(x, o, pose or self._pose(x)))
-
-        def setup(m):
-            m.header.frame_id, m.child_frame_id = ODOM, BASE_LINK
-        return self._make(Odometry, setup, leaves, encoded)
-
-    def imus(self, t, x, o, pose=None, encoded: bool = False) -> list:
-        """sensor_msgs/Imu at the CG (frame base_link) and at each sensor (frame <name>_imu_link)."""
-        stamp_leaves = _stamp_leaves(t)
-        out = []
-        for _, frame, cols in M.imu_fields(x, o, pose or self._pose(x), self.sensor_names):
-            def setup(m, frame=frame):
-                m.header.frame_id = frame
-            out.append(self._make(Imu, setup, dict(stamp_leaves, **cols), encoded, frame))
-        return out
-
-    def tf(self, t, x, pose=None, encoded: bool = False):
-        pos, q = pose or self._pose(x)
-        leaves = _stamp_leaves(t, "transforms.0.header.stamp")
-        for axis, v in zip("xyz", pos):
-            leaves[f"transforms.0.transform.translation.{axis}"] = float(v)
-        for axis, v in zip("xyzw", q):
-            leaves[f"transforms.0.transform.rotation.{axis}"] = float(v)
-
-        def setup(m):
-            m.transforms = [TransformStamped(child_frame_id=BASE_LINK)]
-            m.transforms[0].header.frame_id = ODOM
-        return self._make(TFMessage, setup, leaves, encoded)
-
     def static_tf(self, t) -> TFMessage:
         """odom -> odom_ned, base_link -> base_link_frd, base_link -> <sensor>_imu_link."""
         out = []
@@ -319,8 +218,3 @@ class MessageFactory:
                 (float(c) for c in q)
             out.append(ts)
         return TFMessage(transforms=out)
-
-    def clock(self, t, encoded: bool = False):
-        return self._make(Clock, lambda m: None, _stamp_leaves(t, "clock"), encoded)
-
-

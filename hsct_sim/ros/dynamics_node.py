@@ -69,6 +69,7 @@ from sensor_msgs.msg import Imu  # noqa: E402
 from std_srvs.srv import Trigger  # noqa: E402
 from tf2_msgs.msg import TFMessage  # noqa: E402
 
+from ..recording import topics as T  # noqa: E402
 from ..sim.stepper import SimEngine, StepRefused  # noqa: E402
 from . import analysis_services as analysis  # noqa: E402
 from . import conversion as messages  # noqa: E402
@@ -186,6 +187,14 @@ class DynamicsNode(ConfiguredNode):
         self.pub_mass = self.create_publisher(InertiaStamped, "mass", qos)
         self.pub_info = self.create_publisher(VehicleInfo, "vehicle_info", LATCHED_QOS)
         self.pub_imu = [self.create_publisher(Imu, f"imu/{n}", qos) for n in ("cg",) + tuple(self.scenario.sensor_names)]
+        by_topic = {T.CLOCK: self.pub_clock, T.FLIGHT_STATE: self.pub_state, T.ACCELEROMETERS: self.pub_accel,
+                    T.ENGINES: self.pub_engines, T.ODOMETRY: self.pub_odom, T.TF: self.pub_tf,
+                    T.CONTROLS_APPLIED: self.pub_applied, T.MASS: self.pub_mass}
+        by_topic.update((T.imu_topic(n), pub) for n, pub in zip(("cg",) + tuple(self.scenario.sensor_names), self.pub_imu))
+        # (publish-rate name, MessageFactory stream, publisher) of each streamed topic, in publishing order.
+        self._streams = [(st.rate, i, by_topic[st.topic]) for i, st in enumerate(self.factory.streams)]
+        self._state_stream = self.factory.streams.index(next(st for st in self.factory.streams
+                                                             if st.topic == T.FLIGHT_STATE))
 
     def _create_command_interface(self):
         self.create_subscription(SurfaceCommand, "controls/surfaces", self._on_command, COMMAND_QOS)
@@ -398,41 +407,18 @@ class DynamicsNode(ConfiguredNode):
         """Publish the due topics of this step: part "pre" (all but applied), "post" (applied) or "all"."""
         e, f = self.engine, self.factory
         ev = e.evaluation()
-        k, t = e.k, e.t
-        x, u = e.x[0], e.u
-        o = ev.output_scalars()
+        k = e.k
         every = self._every
-
-        post = ("applied",)      # the inputs integrated from t on: known once the commands for t are in
-
-        def due(name):
-            if part != "all" and (name in post) == (part == "pre"):
-                return False
-            return force or k % every[name] == 0
-        # Each message as its CDR bytes (MessageFactory's encoded form: the same message, without building
+        # The inputs integrated from t on ("applied") are known once the commands for t are in.
+        due = [(i, pub) for rate, i, pub in self._streams
+               if (part == "all" or (rate == "applied") == (part == "post")) and (force or k % every[rate] == 0)]
+        if not due:
+            return
+        # Every message as its CDR bytes (MessageFactory.encoded: the library bag's mapping, without building
         # the rclpy object and converting it, most of a step's cost otherwise).
-        if due("clock"):
-            self.pub_clock.publish(f.clock(t, encoded=True))
-        if due("state"):
-            self.pub_state.publish(f.flight_state(t, k, x, o, e.gust[0], self._status(), encoded=True))
-        if due("accelerometers"):
-            self.pub_accel.publish(f.accelerometers(t, o, encoded=True))
-        if due("engines"):
-            self.pub_engines.publish(f.engines(t, x, u, o, encoded=True))
-        if due("applied"):
-            self.pub_applied.publish(f.applied(t, u, encoded=True))
-        if due("mass"):
-            self.pub_mass.publish(f.mass(t, o, encoded=True))
-        pose = None
-        if due("imu") or due("odometry") or due("tf"):
-            pose = f._pose(x)
-        if due("imu"):
-            for pub, msg in zip(self.pub_imu, f.imus(t, x, o, pose, encoded=True)):
-                pub.publish(msg)
-        if due("odometry"):
-            self.pub_odom.publish(f.odometry(t, x, o, pose, encoded=True))
-        if due("tf"):
-            self.pub_tf.publish(f.tf(t, x, pose, encoded=True))
+        f.load(e.t, e.x[0], e.u, ev.output_row(), e.gust[0])
+        for i, pub in due:
+            pub.publish(f.encoded(i, k, self._status()) if i == self._state_stream else f.encoded(i))
 
     # ---- commands ----------------------------------------------------------------------------------
     def _on_command(self, msg):
@@ -539,8 +525,9 @@ class DynamicsNode(ConfiguredNode):
         if np.all(np.isfinite(x)) and np.all(np.isfinite(u)):
             try:
                 ev = self.model.evaluate(x[None, :], u[None, :], self.engine.wind_ned_fps)
-                res.trimmed_state = self.factory.flight_state(0.0, 0, x, ev.output_scalars(),
-                                                              (0.0, 0.0, 0.0), {})
+                with self._cv:          # the factory's row is the loop's too
+                    self.factory.load(0.0, x, u, ev.output_row())
+                    res.trimmed_state = self.factory.decoded(self._state_stream)
             except Exception as exc:  # keep the arrays; say why the named state is empty
                 res.message += f" (no named state: {exc})"
         for names_key, values_key, d in (("residual_names", "residuals", result["residuals"]),

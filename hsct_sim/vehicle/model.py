@@ -79,6 +79,12 @@ class Evaluation:
             self._outputs = dict(zip(self._names, np.ascontiguousarray(rows.T)))
         return self._outputs
 
+    def output_row(self, aircraft: int = 0) -> np.ndarray:
+        """One aircraft's outputs as one row (n_outputs,), in the order of :attr:`outputs` (no names built)."""
+        if self._rows is not None:
+            return self._rows[aircraft]
+        return np.array([v[aircraft] for v in self.outputs.values()], dtype=float)
+
     def output_scalars(self, aircraft: int = 0) -> dict:
         """One aircraft's outputs as floats, {name: value}."""
         if self._outputs is None and self._rows is not None:

@@ -29,8 +29,15 @@ from ..core.rigid_body import accelerations_one
 from .aero.forces import MIN_SPEED_FPS, aero_forces_one
 from .aero.kernels import N_AERO_INPUTS, N_COEFFICIENTS, aero_coefficients
 from .mass import MS_CG, MS_INERTIA, MS_MASS, MS_R_ARC, MS_SIZE, MS_WEIGHT, MS_XCG_PMAC, mass_at
-from .propulsion.kernels import ENGINES_NONE, ENGINES_REFH, ENGINES_ROCKET, ENGINES_THROTTLE, engines_evaluate, \
-    engines_thrust, refh_thrust_limits
+from .propulsion.kernels import (
+    ENGINES_NONE,
+    ENGINES_REFH,
+    ENGINES_ROCKET,
+    ENGINES_THROTTLE,
+    engines_evaluate,
+    engines_thrust,
+    refh_thrust_limits,
+)
 
 # Earth kinds and the Earth's floats (offset MH_EARTH in fdata).
 EARTH_ROUND, EARTH_FLAT, EARTH_WGS84 = range(3)
