@@ -7,6 +7,8 @@ combination that changes a code path.  Relative to each quantity's largest
 magnitude in its case, so a value that happens to be near zero does not
 demand more than the others.
 """
+import re
+
 import numpy as np
 import pytest
 from golden_vectors import PATH, build_model, case_key, cases, evaluate
@@ -34,7 +36,10 @@ def test_model_reproduces_golden_vectors(i):
     model = build_model(CASES[i])
     g = {k.split("/", 1)[1]: GOLDEN[k] for k in GOLDEN.files if k.startswith(f"{i}/")}
     xdot, names, outputs = evaluate(model, g["x"], g["u"], g.get("wind"), g.get("gust"))
-    assert names == list(g["output_names"])
+    golden = [str(n) for n in g["output_names"]]
+    # Every golden output is still there; the only outputs added since are the engines' thrust ranges.
+    added = set(names) - set(golden)
+    assert set(golden) <= set(names) and all(re.fullmatch(r"thrust\d+_(max|min)_lbf", n) for n in added), added
     _assert_close(xdot, g["xdot"], model.state_names, "xdot")
-    _assert_close(outputs, g["outputs"], names, "outputs")
+    _assert_close(outputs[:, [names.index(n) for n in golden]], g["outputs"], golden, "outputs")
     np.testing.assert_array_equal(np.isfinite(xdot), True)
