@@ -196,10 +196,12 @@ _STRUCT_OF_DTYPE = {_DTYPES[t]: _STRUCT[t] for t in _DTYPES}
 class RowWriter:
     """One message at a time (a live publisher's), its bytes kept and rewritten in place: the float64 leaves
     ``float_paths`` (in order, an array leaf's elements in turn) from a vector by one NumPy scatter, the other
-    leaves ``paths`` (stamps, counters, flags) each contiguous run of them by one ``struct.pack_into``.
-    :meth:`bytes` takes the vector and {path: value} (a number, or a sequence for an array leaf)."""
+    leaves (stamps, counters, flags) each contiguous run of them by one ``struct.pack_into``: ``paths`` maps
+    each of those leaf paths to its key in the values :meth:`bytes` takes ({key: a number, or a sequence for an
+    array leaf}; one dict may serve messages whose stamps sit at different paths)."""
 
-    def __init__(self, layout: Layout, float_paths=(), paths=()):
+    def __init__(self, layout: Layout, float_paths=(), paths: dict | None = None):
+        paths = paths or {}
         self.data = bytearray(layout.template)
         # Float64 leaves sit 8-aligned after the 4-byte encapsulation header: one float64 view reaches them all.
         self._f8 = np.frombuffer(self.data, dtype="<f8", offset=len(ENCAPSULATION),
@@ -227,7 +229,8 @@ class RowWriter:
             else:
                 self.runs.append(("<" + code, offset, [path], False))
             end = offset + struct.calcsize(code)
-        self.runs = [(struct.Struct(fmt).pack_into, offset, _getter(run, array)) for fmt, offset, run, array in self.runs]
+        self.runs = [(struct.Struct(fmt).pack_into, offset, _getter([paths[p] for p in run], array))
+                     for fmt, offset, run, array in self.runs]
 
     def bytes(self, floats=(), values: dict | None = None) -> bytes:
         if len(self._positions):

@@ -129,12 +129,11 @@ class MessageFactory:
         sl = self.program.slices
         self._t, self._x, self._o, self._u, self._gust = sl["t"], sl["x"], sl["o"], sl["u"], sl["gust"]
         self._spans = self.program.spans
-        self._stamp_keys = [(f"{st.stamp}.sec", f"{st.stamp}.nanosec") for st in self.streams]
         self._state = next(i for i, st in enumerate(self.streams) if st.topic == T.FLIGHT_STATE)
         fs = self.streams[self._state].template
         self._status_defaults = {n: fs.get(n, 0) for n in M.STATUS_FIELDS}
         self._writers = {}
-        self._values = self._sec = self._nanosec = None
+        self._values = self._numbers = None
 
     def set_origin(self, x) -> None:
         """Origin of ``odom``: the latitude and longitude of this state, at sea level."""
@@ -149,31 +148,28 @@ class MessageFactory:
         self.program.derive(self._rows)
         self._values = row[self.program.index] * self.program.factor
         ns = int(round(float(t) * 1e9))
-        self._sec, self._nanosec = ns // 1_000_000_000, ns % 1_000_000_000
+        self._numbers = {"sec": ns // 1_000_000_000, "nanosec": ns % 1_000_000_000}
 
     def encoded(self, i: int, k: int = 0, status: dict | None = None) -> bytes:
         """CDR bytes of stream ``i`` (:attr:`streams`) at the loaded step; the flight state's step ``k`` and
         node ``status`` (:data:`~hsct_sim.recording.messages.STATUS_FIELDS` and texts; missing ones: the
         library's values)."""
-        sec, nanosec = self._stamp_keys[i]
-        numbers = {sec: self._sec, nanosec: self._nanosec}
-        key = i
+        numbers, key = self._numbers, i
         if i == self._state:
             status = status or {}
-            key = (i,) + tuple(str(status.get(n, "")) for n in M.STATUS_TEXTS)
-            numbers["step"] = int(k)
-            numbers.update(self._status_defaults)
-            numbers.update((n, v) for n, v in status.items() if n not in M.STATUS_TEXTS)
+            key = (i,) + tuple([str(status.get(n, "")) for n in M.STATUS_TEXTS])
+            numbers = dict(numbers, step=int(k), **self._status_defaults)
+            numbers.update(status)
         writer = self._writers.get(key)
         if writer is None:
-            writer = self._writer(i, key, numbers)
+            writer = self._writer(i, key)
         return writer.bytes(self._values[self._spans[i]], numbers)
 
     def decoded(self, i: int, k: int = 0, status: dict | None = None):
         """Stream ``i``'s rclpy message at the loaded step (:meth:`encoded`, deserialized)."""
         return deserialize_message(self.encoded(i, k, status), _ros_class(self.streams[i].msgtype))
 
-    def _writer(self, i, key, numbers) -> cdr.RowWriter:
+    def _writer(self, i, key) -> cdr.RowWriter:
         stream = self.streams[i]
         template = dict(stream.template)
         if i == self._state:
@@ -182,7 +178,10 @@ class MessageFactory:
             self._writers.clear()
         types = cdr.parse_schema(stream.msgtype, schema_text(stream.msgtype))
         layout = cdr.layout(types, stream.msgtype, template)
-        writer = self._writers[key] = cdr.RowWriter(layout, [path for path, _, _ in stream.floats], list(numbers))
+        paths = {f"{stream.stamp}.sec": "sec", f"{stream.stamp}.nanosec": "nanosec"}
+        if i == self._state:
+            paths.update((n, n) for n in ("step",) + M.STATUS_FIELDS)
+        writer = self._writers[key] = cdr.RowWriter(layout, [path for path, _, _ in stream.floats], paths)
         return writer
 
     def vehicle_info(self, t, lockstep: bool, o: dict | None = None) -> VehicleInfo:
