@@ -12,20 +12,14 @@ import array
 
 import numpy as np
 from builtin_interfaces.msg import Time
-from geometry_msgs.msg import InertiaStamped, TransformStamped
+from geometry_msgs.msg import TransformStamped
 from hsct_msgs.msg import (
-    Accelerometers,
-    EngineState,
-    FlightState,
     NamedInputs,
     SurfaceCommand,
     ThrottleCommand,
     VehicleInfo,
 )
-from nav_msgs.msg import Odometry
 from rclpy.serialization import deserialize_message
-from rosgraph_msgs.msg import Clock
-from sensor_msgs.msg import Imu
 from tf2_msgs.msg import TFMessage
 
 from ..core import state as S
@@ -33,6 +27,7 @@ from ..recording import cdr
 from ..recording import messages as M
 from ..recording import topics as T
 from ..recording.msgdefs import schema_text
+from .replay_node import message_class
 
 
 def stamp(t_s: float) -> Time:
@@ -99,12 +94,6 @@ def command_values(msg) -> tuple[list, list]:
     return list(msg.names), list(msg.values_deg)
 
 
-def _ros_class(msgtype: str):
-    return {T.TYPES[T.FLIGHT_STATE]: FlightState, T.TYPES[T.ACCELEROMETERS]: Accelerometers,
-            T.TYPES[T.ENGINES]: EngineState, T.TYPES[T.CONTROLS_APPLIED]: NamedInputs, T.TYPES[T.MASS]: InertiaStamped,
-            T.IMU_TYPE: Imu, T.TYPES[T.ODOMETRY]: Odometry, T.TYPES[T.TF]: TFMessage, T.TYPES[T.CLOCK]: Clock}[msgtype]
-
-
 class MessageFactory:
     """Builds every message the dynamics node publishes from the engine's arrays.
 
@@ -167,7 +156,7 @@ class MessageFactory:
 
     def decoded(self, i: int, k: int = 0, status: dict | None = None):
         """Stream ``i``'s rclpy message at the loaded step (:meth:`encoded`, deserialized)."""
-        return deserialize_message(self.encoded(i, k, status), _ros_class(self.streams[i].msgtype))
+        return deserialize_message(self.encoded(i, k, status), message_class(self.streams[i].msgtype))
 
     def _writer(self, i, key) -> cdr.RowWriter:
         stream = self.streams[i]

@@ -21,6 +21,7 @@ from hsct_sim.recording import topics as T  # noqa: E402
 from hsct_sim.recording.messages import time_history_tables  # noqa: E402
 from hsct_sim.recording.msgdefs import schema_text  # noqa: E402
 from hsct_sim.ros import conversion as C  # noqa: E402
+from hsct_sim.ros.replay_node import message_class  # noqa: E402
 from hsct_sim.sim.scenario import load_scenario, run_scenario  # noqa: E402
 
 # The library's FlightState has no live status: the node's fields at those values.
@@ -71,7 +72,7 @@ def test_encoded_messages_are_what_rclpy_serializes(run):
     for i in (0, len(th.time_s) // 2, len(th.time_s) - 1):
         encoded = _node_messages(f, th, i)
         for topic, raw in encoded.items():
-            cls = C._ros_class(tables[topic].msgtype)
+            cls = message_class(tables[topic].msgtype)
             msg = _ros_message(cls, tables[topic].message(i))
             assert len(raw) == len(serialize_message(msg)), topic
             assert deserialize_message(raw, cls) == msg, topic
@@ -107,7 +108,7 @@ def test_a_changed_status_text_changes_the_message():
     state = [st.topic for st in f.streams].index(T.FLIGHT_STATE)
     for text in ("", "paused: a reason", "", "stopped at stop_at_s = 3 s"):
         raw = f.encoded(state, 40, {"status_message": text, "paused": bool(text), "commands_late": 3})
-        msg = deserialize_message(raw, C.FlightState)
+        msg = deserialize_message(raw, message_class(T.TYPES[T.FLIGHT_STATE]))
         assert msg.status_message == text and msg.paused == bool(text) and msg.step == 40
         assert msg.commands_late == 3 and msg.surfaces_age_s == -1.0 and msg.sim_time_s == 1.0
         assert np.array_equal(msg.state_vector, sc.x0)
