@@ -149,8 +149,8 @@ class Stepper:
                 raise
             except Exception as exc:
                 raise self._failure(f"integration failed: {exc}", [], str(exc)) from None
-        bad = ~np.all(np.isfinite(x_new), axis=0)
-        if np.any(bad):
+        if not np.isfinite(x_new).all():      # one test per step (the node's loop); the names only on failure
+            bad = ~np.all(np.isfinite(x_new), axis=0)
             names = [self.model.state_names[i] for i in np.flatnonzero(bad)]
             aircraft, idx = np.argwhere(~np.isfinite(x_new))[0]
             raise self._failure(f"non-finite state '{self.model.state_names[idx]}' = {x_new[aircraft, idx]} "
