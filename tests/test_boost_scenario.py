@@ -287,8 +287,8 @@ def test_thrust_range_outputs_are_the_engine_sets_own(scenario):
     ev = m.evaluate(x, np.repeat(s.u0[None], 6, axis=0))
     tmax, tmin = m.engines.thrust_range_lbf(x[:, S.N_RIGID:], x[:, S.H], ev.outputs["mach"], m.options.tlimit)
     for k in range(m.engines.count):
-        assert np.array_equal(ev.outputs[f"thrust{k + 1}_max_lbf"], tmax[:, k])
-        assert np.array_equal(ev.outputs[f"thrust{k + 1}_min_lbf"], tmin[:, k])
+        assert np.array_equal(ev.outputs[f"max_thrust{k + 1}_lbf"], tmax[:, k])
+        assert np.array_equal(ev.outputs[f"min_thrust{k + 1}_lbf"], tmin[:, k])
     assert np.all(tmax[:, 0] >= tmin[:, 0]) and np.ptp(tmax[:5, 0]) > 0
     if scenario == "rocket_boost":
         assert tmax[-1, 0] == tmin[-1, 0] == 0.0

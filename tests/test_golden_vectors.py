@@ -39,7 +39,7 @@ def test_model_reproduces_golden_vectors(i):
     golden = [str(n) for n in g["output_names"]]
     # Every golden output is still there; the only outputs added since are the engines' thrust ranges.
     added = set(names) - set(golden)
-    assert set(golden) <= set(names) and all(re.fullmatch(r"thrust\d+_(max|min)_lbf", n) for n in added), added
+    assert set(golden) <= set(names) and all(re.fullmatch(r"(max|min)_thrust\d+_lbf", n) for n in added), added
     _assert_close(xdot, g["xdot"], model.state_names, "xdot")
     _assert_close(outputs[:, [names.index(n) for n in golden]], g["outputs"], golden, "outputs")
     np.testing.assert_array_equal(np.isfinite(xdot), True)

@@ -230,8 +230,8 @@ class StreamMessages:
                 floats += [leaf(f"{e}.pla_command_deg", f"engine{k + 1}.command"),
                            leaf(f"{e}.pla_filtered_deg", f"pla{k + 1}_filtered_deg"),
                            leaf(f"{e}.net_thrust_lbf", f"thrust{k + 1}_lbf"),
-                           leaf(f"{e}.thrust_max_lbf", f"thrust{k + 1}_max_lbf"),
-                           leaf(f"{e}.thrust_min_lbf", f"thrust{k + 1}_min_lbf")]
+                           leaf(f"{e}.thrust_max_lbf", f"max_thrust{k + 1}_lbf"),
+                           leaf(f"{e}.thrust_min_lbf", f"min_thrust{k + 1}_lbf")]
             streams.append(Stream(T.ENGINES, T.TYPES[T.ENGINES], "engines",
                                   {"header": _header(), "engines": [{"name": str(nm)} for nm in names]},
                                   "header.stamp", floats))

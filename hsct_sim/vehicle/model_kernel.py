@@ -58,7 +58,8 @@ STATUS_OK, STATUS_ALTITUDE = 0, 1
 
 #: The outputs every vehicle has, in the order of the kernel's output row; then, per vehicle, the ECEF
 #: position (curved Earth), the aerodynamic and propulsive forces, per engine thrust and filtered PLA,
-#: per sensor its load factors, and per engine its thrust range now (see :func:`output_names`).
+#: per sensor its load factors, and per engine its thrust range now, ``max_thrust<k>_lbf``/``min_thrust<k>_lbf``
+#: (not ``thrust<k>_...``: code sums the ``thrust*_lbf`` outputs as the engines' thrust) (see :func:`output_names`).
 BASE_OUTPUTS = (
     "mach", "qbar_psf", "vt_fps", "vt_arc_fps", "alpha_rad", "beta_rad", "alpha_arc_rad", "beta_arc_rad",
     "vt_dot_fps2", "alpha_dot_rps", "beta_dot_rps", "gamma_h_rad", "gamma_v_rad", "h_dot_fps",
@@ -85,7 +86,7 @@ def output_names(model) -> tuple:
     for k in range(len(model.sensors_bs_bl_wl_in)):
         names += [f"n{axis}_s{k + 1}_g" for axis in "xyz"]
     for k in range(model.engines.count if model.engines else 0):
-        names += [f"thrust{k + 1}_max_lbf", f"thrust{k + 1}_min_lbf"]
+        names += [f"max_thrust{k + 1}_lbf", f"min_thrust{k + 1}_lbf"]
     return tuple(names)
 
 
