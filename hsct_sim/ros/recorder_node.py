@@ -196,7 +196,10 @@ class RecorderNode(ConfiguredNode):
         n = 0
         while (got := take(cls, True)) is not None:
             data, info = got
-            received = info["received_timestamp"] or time.time_ns()
+            # DDS delivers a topic in order, but a sample it repaired (resent after a loss) carries its later
+            # receive time: readers that go by log time would put it after its successors (seen: a check
+            # case's state read back as two runs).  A topic's log times never go back.
+            received = max(info["received_timestamp"] or time.time_ns(), held[1] if held is not None else 0)
             sample = sample_key(data, offset)
             if held is not None and (sample is None or held[0] != sample):
                 out.append((topic, msgtype, held[3], held[1]))

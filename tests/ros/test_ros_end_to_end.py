@@ -72,6 +72,10 @@ def test_check_case_through_the_launcher_equals_the_library(tmp_path, domain_id)
     assert (bag / "metadata.yaml").exists()
     log = read_log(bag)
     assert log.stopped_at is None
+    # In the file, each topic's log times never go back (readers that go by log time keep its order).
+    for topic in {m.topic for m in log.messages}:
+        log_ns = [m.log_ns for m in log.messages if m.topic == topic]
+        assert log_ns == sorted(log_ns), f"{topic}: log time goes back"
     logged = time_histories(log)
     for name in ("beta_rad", "p", "r", "DRUD1", "thrust1_lbf"):
         assert np.allclose(logged[name], lib[name][:, 0], rtol=1e-9, atol=1e-12), name
