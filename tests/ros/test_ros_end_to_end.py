@@ -303,16 +303,15 @@ def test_bad_commands_over_the_wire(nodes, client):
                     and applied[-1].values_deg[i_rud] == 3.0, 5, "the command")
     client.spin(1.0)
     assert states[-1].surfaces_stale and applied[-1].values_deg[i_rud] == 3.0
-    # Flood: 10 kHz of alternating bad and good commands for 1.5 s.
-    n_sent, t0 = 0, time.perf_counter()
-    while time.perf_counter() - t0 < 1.5:
+    # Flood: 15,000 alternating bad and good commands at 10 kHz at most (1.5 s; longer where this process
+    # is slowed by other work: a count, not a time, so the node always gets the whole flood).
+    t0 = time.perf_counter()
+    for n_sent in range(15000):
         target = t0 + n_sent * 1e-4
         while time.perf_counter() < target:
             pass
         v = float("nan") if n_sent % 2 else 2.0
         named.publish(NamedInputs(names=["DRUD2"], values_deg=[v]))
-        n_sent += 1
-    assert n_sent >= 14000
     client.spin(1.0)
     assert dyn.poll() is None, nodes.log(dyn)
     last = states[-1]
