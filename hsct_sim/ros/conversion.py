@@ -118,8 +118,9 @@ class MessageFactory:
         sl = self.program.slices
         self._t, self._x, self._o, self._u, self._gust = sl["t"], sl["x"], sl["o"], sl["u"], sl["gust"]
         self._spans = self.program.spans
-        self._state = next(i for i, st in enumerate(self.streams) if st.topic == T.FLIGHT_STATE)
-        fs = self.streams[self._state].template
+        #: The index of the flight-state stream (the one :meth:`encoded` adds the step and node status to).
+        self.state_stream = next(i for i, st in enumerate(self.streams) if st.topic == T.FLIGHT_STATE)
+        fs = self.streams[self.state_stream].template
         self._status_defaults = {n: fs.get(n, 0) for n in M.STATUS_FIELDS}
         self._writers = {}
         self._values = self._numbers = None
@@ -144,7 +145,7 @@ class MessageFactory:
         node ``status`` (:data:`~hsct_sim.recording.messages.STATUS_FIELDS` and texts; missing ones: the
         library's values)."""
         numbers, key = self._numbers, i
-        if i == self._state:
+        if i == self.state_stream:
             status = status or {}
             key = (i,) + tuple([str(status.get(n, "")) for n in M.STATUS_TEXTS])
             numbers = dict(numbers, step=int(k), **self._status_defaults)
@@ -161,14 +162,14 @@ class MessageFactory:
     def _writer(self, i, key) -> cdr.RowWriter:
         stream = self.streams[i]
         template = dict(stream.template)
-        if i == self._state:
+        if i == self.state_stream:
             template.update(zip(M.STATUS_TEXTS, key[1:]))
         if len(self._writers) > 64:          # templates that change (status texts): keep the recent ones
             self._writers.clear()
         types = cdr.parse_schema(stream.msgtype, schema_text(stream.msgtype))
         layout = cdr.layout(types, stream.msgtype, template)
         paths = {f"{stream.stamp}.sec": "sec", f"{stream.stamp}.nanosec": "nanosec"}
-        if i == self._state:
+        if i == self.state_stream:
             paths.update((n, n) for n in ("step",) + M.STATUS_FIELDS)
         writer = self._writers[key] = cdr.RowWriter(layout, [path for path, _, _ in stream.floats], paths)
         return writer

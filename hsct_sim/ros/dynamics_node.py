@@ -193,8 +193,6 @@ class DynamicsNode(ConfiguredNode):
         by_topic.update((T.imu_topic(n), pub) for n, pub in zip(("cg",) + tuple(self.scenario.sensor_names), self.pub_imu))
         # (publish-rate name, MessageFactory stream, publisher) of each streamed topic, in publishing order.
         self._streams = [(st.rate, i, by_topic[st.topic]) for i, st in enumerate(self.factory.streams)]
-        self._state_stream = self.factory.streams.index(next(st for st in self.factory.streams
-                                                             if st.topic == T.FLIGHT_STATE))
 
     def _create_command_interface(self):
         self.create_subscription(SurfaceCommand, "controls/surfaces", self._on_command, COMMAND_QOS)
@@ -418,7 +416,7 @@ class DynamicsNode(ConfiguredNode):
         # the rclpy object and converting it, most of a step's cost otherwise).
         f.load(e.t, e.x[0], e.u, ev.output_row(), e.gust[0])
         for i, pub in due:
-            pub.publish(f.encoded(i, k, self._status()) if i == self._state_stream else f.encoded(i))
+            pub.publish(f.encoded(i, k, self._status()) if i == f.state_stream else f.encoded(i))
 
     # ---- commands ----------------------------------------------------------------------------------
     def _on_command(self, msg):
@@ -527,7 +525,7 @@ class DynamicsNode(ConfiguredNode):
                 ev = self.model.evaluate(x[None, :], u[None, :], self.engine.wind_ned_fps)
                 with self._cv:          # the factory's row is the loop's too
                     self.factory.load(0.0, x, u, ev.output_row())
-                    res.trimmed_state = self.factory.decoded(self._state_stream)
+                    res.trimmed_state = self.factory.decoded(self.factory.state_stream)
             except Exception as exc:  # keep the arrays; say why the named state is empty
                 res.message += f" (no named state: {exc})"
         for names_key, values_key, d in (("residual_names", "residuals", result["residuals"]),
