@@ -3,7 +3,8 @@ time never share a DDS graph.
 
 Fast DDS accepts ids 0 to 232.  Blocks of 50 start at 10 (at most four workers, up to 209); 226 to 232 belong
 to the signal test (tests/ros/test_ros_signals.py), which only one worker runs.  A session without xdist takes
-a block from its process id, so two sessions started by hand rarely meet.
+a block from its process id, so two sessions started by hand rarely meet; HSCT_TEST_DOMAIN_BLOCK (0 to 3) names the
+block of a session without xdist instead, for sessions run side by side on one machine that must never meet.
 """
 import os
 
@@ -15,5 +16,8 @@ REPLAY = BLOCK - 1
 def block_start() -> int:
     """The first domain id of this session's block."""
     worker = os.environ.get("PYTEST_XDIST_WORKER", "")      # "gw0", "gw1", ... under xdist
-    index = int(worker[2:]) if worker.startswith("gw") else os.getpid()
+    if worker.startswith("gw"):
+        index = int(worker[2:])
+    else:
+        index = int(os.environ.get("HSCT_TEST_DOMAIN_BLOCK") or os.getpid())
     return 10 + BLOCK * (index % 4)
