@@ -22,6 +22,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..core.atmosphere import atmosphere
+from ..core.initial_conditions import check_latitude
 
 OPTIONS = ("report_level", "notrim", "straight_level", "pushover_pullup", "level_turn",
            "thrust_stabilized_turn", "beta", "specific_power")    # each built by a registered builder below
@@ -179,11 +180,13 @@ def setup(option: str, targets: dict, cond0: dict, gearing_names, param0: dict,
     base = dict(cond0)
     h = float(t.get("h_ft", base.get("h_ft", np.nan)))
     if not np.isfinite(h):
-        raise ValueError("targets need h_ft (or give x_guess)")
+        raise ValueError("trim target h_ft (altitude, ft) is missing: give it among the targets (--h-ft, a case's "
+                         "trim.targets.h_ft) or give a first guess of the state (x_guess)")
     base["h_ft"] = h
     for key in ("psi", "lat", "lon", "phi", "theta", "alpha", "beta"):
         if f"{key}_deg" in t:
             base[f"{key}_rad"] = np.radians(float(t[f"{key}_deg"]))
+    check_latitude(base.get("lat_rad", 0.0), "target lat_deg")
     for key in ("phi_dot_rps", "theta_dot_rps", "psi_dot_rps"):
         base.setdefault(key, 0.0)
     vt = target_speed_fps(t, h)

@@ -6,14 +6,40 @@ Each command module defines ``HELP`` (one line), ``add_arguments(parser)`` and
 from __future__ import annotations
 
 import argparse
+import errno
 import importlib
+import os
 import pkgutil
+import signal
 import sys
+import threading
 import warnings
+from pathlib import Path
 
-from ..core.tables import DataFileError
-from ..sim.simulation import SimulationError
-from . import commands
+STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM)
+INTERRUPTED = 130           # the exit status of a command stopped by SIGINT or SIGTERM (README "Bad input")
+
+
+def _exit_starting(signum, _frame):
+    # Nothing is open or written while the command's modules import: end at once (an exception raised here could
+    # land inside a callback from C, numba compiling a kernel, and be dropped).
+    os.write(2, f"hsct-sim: interrupted by {signal.Signals(signum).name} while starting\n".encode())
+    os._exit(INTERRUPTED)
+
+
+def _started_as_command() -> bool:
+    main = sys.modules.get("__main__")
+    return __name__ == "__main__" or Path(getattr(main, "__file__", "") or "").name == "hsct-sim"
+
+
+if _started_as_command():
+    # Before the heavy imports below (numpy, numba: most of a second); a shell's `&` may also have left SIGINT ignored.
+    for _s in STOP_SIGNALS:
+        signal.signal(_s, _exit_starting)
+
+from ..core.tables import DataFileError  # noqa: E402
+from ..sim.simulation import SimulationError  # noqa: E402
+from . import commands  # noqa: E402
 
 
 def _command_modules():
@@ -34,6 +60,7 @@ def main(argv=None) -> int:
 
     def show(message, category, filename, lineno, file=None, line=None):
         print(f"hsct-sim {args.command}: warning: {message}", file=sys.stderr)
+    previous = _take_stop_signals()
     with warnings.catch_warnings():
         warnings.simplefilter("always")
         warnings.showwarning = show
@@ -42,9 +69,38 @@ def main(argv=None) -> int:
         except (DataFileError, FileNotFoundError, KeyError, ValueError, SimulationError) as exc:
             print(f"hsct-sim {args.command}: error: {exc}", file=sys.stderr)
             return 2
+        except OSError as exc:          # output that cannot be written: read-only, full disk, ulimit -f, a folder
+            print(f"hsct-sim {args.command}: error: {os_error_text(exc)}", file=sys.stderr)
+            return 2
         except KeyboardInterrupt:
             print(f"hsct-sim {args.command}: interrupted", file=sys.stderr)
-            return 130
+            return INTERRUPTED
+        finally:
+            for s, handler in previous.items():
+                signal.signal(s, handler)
+
+
+def _interrupt(signum, _frame):
+    raise KeyboardInterrupt(signal.Signals(signum).name)
+
+
+def _take_stop_signals() -> dict:
+    """SIGINT and SIGTERM both raise KeyboardInterrupt in the main thread: a command stops as on Ctrl-C, keeping
+    what it computed (SIGINT even if inherited ignored). The handlers before, to restore."""
+    if threading.current_thread() is not threading.main_thread():
+        return {}
+    previous = {s: signal.getsignal(s) for s in STOP_SIGNALS + (signal.SIGXFSZ,)}
+    signal.signal(signal.SIGINT, signal.default_int_handler)
+    signal.signal(signal.SIGTERM, _interrupt)
+    signal.signal(signal.SIGXFSZ, signal.SIG_IGN)       # beyond `ulimit -f` a write fails (EFBIG) instead of killing
+    return previous
+
+
+def os_error_text(exc: OSError) -> str:
+    """An OSError as one line naming the file: 'out/x.csv: No space left on device'."""
+    name = exc.filename if exc.filename is not None else ""
+    what = {errno.EFBIG: "file too large (beyond the file-size limit, ulimit -f)"}.get(exc.errno, exc.strerror or str(exc))
+    return f"{name}: {what}" if name else what
 
 
 if __name__ == "__main__":

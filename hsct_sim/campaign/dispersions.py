@@ -23,7 +23,7 @@ from ..core.turbulence import DrydenTurbulence
 from ..sim.scenario import Scenario
 from ..vehicle.mass import MassProperties, mass_properties
 from ..vehicle.model import AircraftModel
-from .spec import AERO_COEFFICIENTS, CampaignSpec
+from .spec import AERO_COEFFICIENTS, CampaignSpec, metric_sensors
 
 _STATE_OF_OFFSET = {"du_fps": (S.U, 1.0), "dv_fps": (S.V, 1.0), "dw_fps": (S.W, 1.0), "dp_rps": (S.P, 1.0),
                     "dq_rps": (S.Q, 1.0), "dr_rps": (S.R, 1.0), "dh_ft": (S.H, 1.0),
@@ -66,6 +66,10 @@ def check_against_scenario(spec: CampaignSpec, scenario: Scenario) -> None:
     if mass_dispersed and scenario.vehicle.dry_mass_set is not None:
         raise DataFileError(src, "dispersions", "mass dispersions need a constant-mass vehicle; "
                             f"{scenario.vehicle.name} burns propellant")
+    for where, sensor in metric_sensors(spec):
+        if sensor not in scenario.sensor_names:
+            raise DataFileError(src, where, f"names sensor {sensor!r}, which the scenario lacks; sensors are "
+                                f"{scenario.sensor_names}")
     for name in spec.dispersions:
         if name.startswith("sensor_"):
             sensor = name[len("sensor_"):].rsplit("_d", 1)[0]

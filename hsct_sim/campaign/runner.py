@@ -19,14 +19,18 @@ batch re-run elsewhere, and only the driver writes, so nothing is lost or duplic
 from __future__ import annotations
 
 import os
+import warnings
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from concurrent.futures.process import BrokenProcessPool
 from pathlib import Path
 
 import pyarrow as pa
 import pyarrow.parquet as pq
 import yaml
 
-from .spec import CampaignSpec, parse_campaign
+from ..core.config_io import InputWarning, parse_yaml
+from ..core.tables import DataFileError
+from .spec import CampaignSpec, changed_inputs, parse_campaign
 
 RAY_TASK_RETRIES = 5
 SPEC_NAME = "campaign.yaml"
@@ -72,17 +76,33 @@ def _prepare(spec: CampaignSpec, folder: Path, resume: bool) -> set:
     """Create or check the folder; the batch numbers already on disk."""
     (folder / "batches").mkdir(parents=True, exist_ok=True)
     spec_file = folder / SPEC_NAME
-    record = {"digest": spec.digest(), "source": spec.source, "spec": spec.raw}
+    record = {"digest": spec.digest(), "source": spec.source, "spec": spec.raw, "inputs": spec.input_digests()}
     done = {int(p.name[1:7]) for p in (folder / "batches").glob("b??????.parquet")}
     if spec_file.exists():
-        previous = yaml.safe_load(spec_file.read_text()) or {}
+        previous = _read_record(spec_file)
         if previous.get("digest") != record["digest"]:
             raise CampaignError(f"{folder} holds another campaign ({previous.get('source')}); choose another folder")
+        changed = changed_inputs(previous.get("inputs") or {}, spec) if done else []
+        if changed:
+            raise CampaignError(f"{folder}: the campaign's inputs changed, so its runs would mix two data sets: "
+                                + "; ".join(changed) + ". Restore the file(s) or run into another folder")
         if done and not resume:
             raise CampaignError(f"{folder} already holds {len(done)} finished batches of this campaign; "
                                 "--resume to continue it, or choose another folder")
     spec_file.write_text(yaml.safe_dump(record, sort_keys=False))
     return done
+
+
+def _read_record(spec_file: Path) -> dict:
+    """The campaign.yaml a run wrote; a damaged one raises CampaignError naming it."""
+    try:
+        record = parse_yaml(spec_file.read_text(encoding="utf-8"), str(spec_file))
+    except (OSError, UnicodeDecodeError, DataFileError) as exc:
+        raise CampaignError(f"{spec_file}: not a readable campaign record ({exc})") from None
+    if not isinstance(record, dict) or not isinstance(record.get("spec"), dict) or "source" not in record:
+        raise CampaignError(f"{spec_file}: not a campaign record written by hsct-sim (needs source, digest, spec); "
+                            "was it edited?")
+    return record
 
 
 def _failures(rows) -> int:
@@ -99,6 +119,7 @@ def run_campaign(spec: CampaignSpec, folder, ray_address: str | None = None, wor
     ``workers`` then caps the batches in flight (default: the cluster's CPUs).  ``progress``: a
     :class:`hsct_sim.campaign.progress.Progress` or None.
     """
+    workers = _worker_count(workers, ray_address)
     folder = Path(folder)
     done = _prepare(spec, folder, resume)
     todo = [(b, idx) for b, idx in batches(spec) if b not in done]
@@ -127,10 +148,31 @@ def run_campaign(spec: CampaignSpec, folder, ray_address: str | None = None, wor
             while pending:
                 ready, _ = wait(pending, return_when=FIRST_COMPLETED)
                 for fut in ready:
-                    finished(pending.pop(fut), fut.result())
+                    b = pending.pop(fut)
+                    try:
+                        result = fut.result()
+                    except BrokenProcessPool:
+                        raise CampaignError(f"a worker process died (killed, or out of memory) while running batch "
+                                            f"{b}; the batches finished before it are saved in {folder}: "
+                                            "--resume runs the rest") from None
+                    finished(b, result)
     if progress is not None:
         progress.close()
     return merge(spec, folder)
+
+
+def _worker_count(workers, ray_address):
+    """``workers`` checked: at least 1; locally at most the cores (more processes only compete for them)."""
+    if workers is None:
+        return None
+    if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
+        raise CampaignError(f"--workers {workers!r}: give a whole number >= 1 (or leave it out for every core)")
+    cores = os.cpu_count() or 1
+    if ray_address is None and workers > cores:
+        warnings.warn(f"--workers {workers} is more than this machine's {cores} cores: running {cores} processes",
+                      InputWarning, stacklevel=3)
+        return cores
+    return workers
 
 
 def _failed_on_disk(folder: Path, done) -> int:
@@ -204,6 +246,11 @@ def load_result(result) -> tuple:
     spec_file = folder / SPEC_NAME
     if not spec_file.exists():
         raise FileNotFoundError(f"{result}: not a campaign folder (no {SPEC_NAME})")
-    record = yaml.safe_load(spec_file.read_text())
+    record = _read_record(spec_file)
     source = record["source"]
-    return parse_campaign(record["spec"], source, str(Path(source).resolve().parent)), folder
+    spec = parse_campaign(record["spec"], source, str(Path(source).resolve().parent))
+    changed = changed_inputs(record.get("inputs") or {}, spec)
+    if changed:
+        raise CampaignError(f"{folder}: the campaign's inputs changed, so a run flown now would not be the one it "
+                            "recorded: " + "; ".join(changed))
+    return spec, folder

@@ -102,9 +102,12 @@ def write_runs(spec: CampaignSpec, indices, out_dir) -> tuple:
 
 def rerun_text(result, index, out_dir) -> str:
     """``hsct-sim run --from-campaign RESULT --index K``: write run K and say what was written."""
-    from .runner import load_result
+    from .runner import CampaignError, load_result
     if index is None:
         raise ValueError("--from-campaign needs --index K, the run to re-run")
-    spec, _ = load_result(result)
+    try:
+        spec, _ = load_result(result)
+    except CampaignError as exc:
+        raise ValueError(str(exc)) from None
     written, text = write_runs(spec, [index], out_dir)
     return text + "\n\nwrote:\n" + "\n".join(f"  {p}" for p in written)

@@ -39,6 +39,7 @@ from __future__ import annotations
 
 import hashlib
 import itertools
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -48,6 +49,7 @@ import yaml
 from ..analysis.trim_options import TARGET_KEYS
 from ..core.config_io import check_keys, config_file, load_yaml, number, require, require_mapping
 from ..core.tables import DataFileError
+from .metrics import metric_names
 
 KINDS = ("montecarlo", "sweep")
 _COMMON = {"kind", "name", "description", "provenance", "batch_size", "notes"}
@@ -58,6 +60,12 @@ AERO_COEFFICIENTS = ("CD", "CY", "CL", "Cl", "Cm", "Cn")
 INITIAL_OFFSETS = ("u_fps", "v_fps", "w_fps", "p_rps", "q_rps", "r_rps", "h_ft", "phi_deg", "theta_deg", "psi_deg")
 _METRICS = {"settle_band_dps", "history_every"}
 MASS_GRID_KEYS = ("weight_lbf", "xcg_pmac")
+_NAME = re.compile(r"[A-Za-z0-9_.-]+")
+_SENSOR_METRIC = re.compile(r"(ny_peak|nz_max|nz_min)_(.+)_g")       # metrics.metric_names' per-sensor names
+# Dispersions that multiply a physical quantity: a factor at or below zero reverses or removes it.
+_FACTORS = ("inertia_scale", "thrust_scale") + tuple(f"aero_{c}_scale" for c in AERO_COEFFICIENTS)
+# A normal factor whose mean is fewer sigmas than this above zero draws a non-positive factor in ~1e-7 of runs or more.
+_FACTOR_SIGMAS = 5.0
 
 
 @dataclass(frozen=True)
@@ -158,10 +166,39 @@ class CampaignSpec:
         """SHA-256 of the spec's content: a resumed campaign must be the same campaign."""
         return hashlib.sha256(yaml.safe_dump(self.raw, sort_keys=True).encode()).hexdigest()
 
+    def input_files(self) -> list:
+        """Every file the campaign reads besides the spec: scenario, vehicle and its data files, gearing,
+        turbulence tables (so a resume or a re-run can tell that one of them changed)."""
+        from ..core.config_io import config_dir
+        if self.kind == "montecarlo":
+            from ..sim.scenario import load_scenario
+            scenario = load_scenario(self.resolve(self.scenario))
+            vehicle, files = scenario.vehicle, [Path(scenario.source)]
+            if scenario.dryden or "turbulence_severity" in self.dispersions:
+                files.append(config_dir() / "turbulence" / "dryden_severe.yaml")
+        else:
+            from ..vehicle.vehicle import load_vehicle
+            vehicle, files = load_vehicle(self.resolve(str(self.raw["vehicle"]))), []
+        files += list(vehicle.files) + ([vehicle.gearing_file] if vehicle.gearing_file else [])
+        return sorted({Path(f).resolve() for f in files})
+
+    def input_digests(self) -> dict:
+        """{file: SHA-256 of its bytes} of :meth:`input_files`."""
+        return {str(f): hashlib.sha256(f.read_bytes()).hexdigest() for f in self.input_files()}
+
     def resolve(self, path: str) -> str:
         """A path named in the spec: relative to the spec's folder when it exists there, else as given."""
         p = Path(self.base_dir) / path
         return str(p) if p.suffix in (".yaml", ".yml") and p.exists() else path
+
+
+def changed_inputs(recorded: dict, spec: "CampaignSpec") -> list:
+    """What differs between the input digests a campaign recorded and the files now: one line per file."""
+    now = spec.input_digests()
+    out = [f"{f} changed since the campaign ran" for f in sorted(set(recorded) & set(now)) if recorded[f] != now[f]]
+    out += [f"{f} is no longer read (or is missing)" for f in sorted(set(recorded) - set(now))]
+    out += [f"{f} is read now but was not then" for f in sorted(set(now) - set(recorded))]
+    return out
 
 
 def load_campaign(name_or_path, kind: str | None = None) -> CampaignSpec:
@@ -177,7 +214,11 @@ def parse_campaign(data: dict, src: str, base_dir: str = ".", kind: str | None =
     if kind is not None and found != kind:
         raise DataFileError(src, "kind", f"is {found!r}, but the command runs a {kind!r} campaign")
     check_keys(data, _MC if found == "montecarlo" else _SWEEP, src)
-    spec = CampaignSpec(found, str(require(data, "name", src)), str(data.get("description", "")),
+    name = require(data, "name", src)
+    if not isinstance(name, str) or not _NAME.fullmatch(name) or name in (".", ".."):
+        raise DataFileError(src, "name", f"{name!r} is not a folder name: the campaign writes to <--out>/<name>; use "
+                            "letters, digits, '_', '-' and '.' only (no '/' or '..')")
+    spec = CampaignSpec(found, name, str(data.get("description", "")),
                         _positive_int(data, "batch_size", src, 50 if found == "montecarlo" else 2), data, src, base_dir)
     if found == "montecarlo":
         _parse_montecarlo(spec, data, src)
@@ -221,10 +262,16 @@ def _parse_montecarlo(spec, data, src):
             if axis in (sensors[name] or {}):
                 out[f"sensor_{name}_d{axis}"] = distribution(sensors[name][axis], src,
                                                              f"dispersions.sensors.{name}.{axis}")
+    for key in _FACTORS:
+        if key in out:
+            _check_factor(out[key], src, key)
     spec.dispersions = out
     metrics = data.get("metrics") or {}
     check_keys(metrics, _METRICS, src, "metrics")
     spec.settle_band_dps = number(metrics, "settle_band_dps", src, "metrics", 0.5)
+    if spec.settle_band_dps <= 0:
+        raise DataFileError(src, "metrics.settle_band_dps", f"must be positive (a body-rate band, deg/s), got "
+                            f"{spec.settle_band_dps:g}")
     spec.history_every = _positive_int(metrics, "history_every", src, 4)
     limits = data.get("limits") or {}
     if not isinstance(limits, dict):
@@ -233,12 +280,47 @@ def _parse_montecarlo(spec, data, src):
         if not isinstance(lim, dict) or not lim:
             raise DataFileError(src, f"limits.{metric}", "must be a mapping with min and/or max")
         check_keys(lim, {"min", "max"}, src, f"limits.{metric}")
+        check_metric(metric, src, f"limits.{metric}")
         spec.limits.append(Limit(str(metric), number(lim, "min", src, f"limits.{metric}") if "min" in lim else None,
                                  number(lim, "max", src, f"limits.{metric}") if "max" in lim else None))
     worst = data.get("worst") or {}
     check_keys(worst, {"metric", "count"}, src, "worst")
     spec.worst_metric = str(worst.get("metric", ""))
-    spec.worst_count = int(worst.get("count", 0)) if worst else 0
+    if worst:
+        check_metric(spec.worst_metric, src, "worst.metric")
+    count = worst.get("count", 0)
+    if isinstance(count, bool) or not isinstance(count, int) or count < 0:
+        raise DataFileError(src, "worst.count", f"must be a whole number >= 0 (runs whose bags are written), got "
+                            f"{count!r}")
+    spec.worst_count = count
+
+
+def check_metric(metric, src: str, where: str) -> None:
+    """A Monte Carlo metric name (a sensor's are ``<metric>_<sensor>_g``; the scenario's sensors are checked later)."""
+    known = metric_names([])
+    sensor = _SENSOR_METRIC.fullmatch(str(metric))
+    if metric not in known and sensor is None:
+        raise DataFileError(src, where, f"unknown metric {metric!r}; metrics are {known} and, per sensor S, "
+                            "ny_peak_S_g, nz_max_S_g, nz_min_S_g")
+
+
+def metric_sensors(spec) -> list:
+    """(field, sensor) of every sensor metric the spec's limits and worst runs name."""
+    named = [(f"limits.{lim.metric}", lim.metric) for lim in spec.limits] + [("worst.metric", spec.worst_metric)]
+    return [(where, m.group(2)) for where, m in ((w, _SENSOR_METRIC.fullmatch(n)) for w, n in named) if m]
+
+
+def _check_factor(dist: Distribution, src: str, key: str) -> None:
+    where = "dispersions." + (f"aero.{key[5:-6]}" if key.startswith("aero_") else key)
+    lo, hi = dist.support()
+    if dist.kind == "normal":
+        mean, sigma = dist.params
+        if mean - _FACTOR_SIGMAS * sigma <= 0:
+            raise DataFileError(src, f"{where}.normal", f"factor N({mean:g}, {sigma:g}) draws factors at or below 0 "
+                                f"(mean less than {_FACTOR_SIGMAS:g} sigma above 0): give a smaller sigma or a "
+                                "uniform range above 0")
+    elif lo <= 0:
+        raise DataFileError(src, f"{where}.{dist.kind}", f"factor reaches {lo:g}: a factor must stay above 0")
 
 
 def _parse_sweep(spec, data, src):

@@ -21,7 +21,7 @@ from ..analysis.cases import trim_request
 from ..analysis.linearize import linearize
 from ..analysis.modes import modes
 from ..analysis.trim import trim
-from ..core.config_io import check_keys
+from ..core.config_io import check_keys, flag
 from ..core.tables import DataFileError
 from ..vehicle.model_config import build_model
 from ..vehicle.vehicle import load_vehicle
@@ -69,7 +69,8 @@ def point_linear_model(spec: CampaignSpec, model, x, u):
     lin = dict(spec.raw.get("linmod") or {})
     check_keys(lin, _LINMOD, spec.source, "linmod")
     return linearize(model, x, u, states=lin.get("states"), inputs=lin.get("inputs"), outputs=lin.get("outputs"),
-                     preferred=bool(lin.get("preferred", False)), degrees=bool(lin.get("degrees", False)),
+                     preferred=flag(lin, "preferred", spec.source, "linmod", False),
+                     degrees=flag(lin, "degrees", spec.source, "linmod", False),
                      steps=lin.get("steps"))
 
 

@@ -10,6 +10,7 @@ published.  Giving both forms of one key is an error.
 from __future__ import annotations
 
 import os
+import re
 import sys
 from pathlib import Path
 
@@ -67,7 +68,114 @@ def beside(name_or_path, source):
 # The largest shipped data file is well under 1 MB; a 100 MB "configuration" is a mistake (or a data dump),
 # and PyPI's YAML loader takes minutes on it.
 MAX_YAML_BYTES = 20_000_000
-_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)      # libyaml when present: ~10x faster
+# Nodes a document may hold once its aliases are expanded: the shipped aero tables hold ~60,000; a 1 KB
+# "billion laughs" of nested aliases would expand to 10^9 and exhaust memory wherever it is walked (bag metadata).
+MAX_YAML_NODES = 2_000_000
+_BASE_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)      # libyaml's parser when present: ~10x faster
+_AMBIGUOUS = "tag:hsct_sim,2026:ambiguous"
+
+
+class StrictLoader(_BASE_LOADER):
+    """YAML 1.2 core-schema scalars, duplicate keys refused.
+
+    PyYAML reads YAML 1.1: ``020000`` is octal (8192), ``45:30`` base 60 (2730), ``yes``/``no``/``on``/``off``
+    booleans, ``1_000`` a thousand, and a key given twice keeps its last value; ``1.0e308`` is text. Here
+    booleans are only ``true``/``false``, numbers are decimal (``0x``/``0o`` prefixes allowed) with any exponent
+    form, everything else is text (which a number or true/false field then refuses), and an integer with a leading
+    zero is refused as ambiguous.
+    """
+
+
+def _scalar_resolvers():
+    resolvers = {}
+    for first, entries in _BASE_LOADER.yaml_implicit_resolvers.items():
+        kept = [(tag, rx) for tag, rx in entries
+                if tag not in ("tag:yaml.org,2002:bool", "tag:yaml.org,2002:int", "tag:yaml.org,2002:float")]
+        resolvers[first] = kept
+    return resolvers
+
+
+StrictLoader.yaml_implicit_resolvers = _scalar_resolvers()
+for _tag, _regexp, _first in (
+        ("tag:yaml.org,2002:bool", r"^(?:true|True|TRUE|false|False|FALSE)$", "tTfF"),
+        (_AMBIGUOUS, r"^[-+]?0[0-9]+$", "-+0"),
+        ("tag:yaml.org,2002:int", r"^(?:[-+]?(?:0|[1-9][0-9]*)|0o[0-7]+|0x[0-9a-fA-F]+)$", "-+0123456789"),
+        ("tag:yaml.org,2002:float", r"^(?:[-+]?(?:\.[0-9]+|[0-9]+(?:\.[0-9]*)?)(?:[eE][-+]?[0-9]+)?"
+                                    r"|[-+]?\.(?:inf|Inf|INF)|\.(?:nan|NaN|NAN))$", "-+.0123456789"),
+):
+    StrictLoader.add_implicit_resolver(_tag, re.compile(_regexp), list(_first))
+
+
+def _ambiguous_int(loader, node):
+    sign, digits = node.value[:len(node.value) - len(node.value.lstrip("+-"))], node.value.lstrip("+-")
+    octal = f"octal ({int(digits, 8)})" if set(digits) <= set("01234567") else "not a number"
+    raise yaml.constructor.ConstructorError(
+        None, None, f"{node.value!r} has a leading zero: YAML 1.1 reads it as {octal}, YAML 1.2 as decimal; write "
+        f"{sign}{digits.lstrip('0') or '0'} (or {sign}0o{digits.lstrip('0')} for octal)", node.start_mark)
+
+
+def _mapping(loader, node):
+    seen = {}
+    for key_node, _ in node.value:
+        if isinstance(key_node, yaml.ScalarNode) and key_node.value != "<<":
+            key = (key_node.tag, key_node.value)
+            if key in seen:
+                raise yaml.constructor.ConstructorError(
+                    None, None, f"key {key_node.value!r} given twice (first at line "
+                    f"{seen[key].line + 1}); give each key once", key_node.start_mark)
+            seen[key] = key_node.start_mark
+    return loader.construct_yaml_map(node)
+
+
+StrictLoader.add_constructor(_AMBIGUOUS, _ambiguous_int)
+StrictLoader.add_constructor("tag:yaml.org,2002:map", _mapping)
+
+
+def _expanded_nodes(node) -> int:
+    """How many nodes the document holds with every alias expanded (each shared node counted per use)."""
+    sizes = {}
+    order = [node]
+    while order:                  # iterative post-order, memoised: linear in the distinct nodes
+        n = order[-1]
+        if id(n) in sizes:
+            order.pop()
+            continue
+        children = ([c for pair in n.value for c in pair] if isinstance(n, yaml.MappingNode) else
+                    n.value if isinstance(n, yaml.SequenceNode) else [])
+        pending = [c for c in children if id(c) not in sizes]
+        if pending:
+            order.extend(pending)
+            continue
+        sizes[id(n)] = 1 + sum(sizes[id(c)] for c in children)
+        order.pop()
+    return sizes[id(node)]
+
+
+def parse_yaml(text: str, source: str):
+    """A YAML document read by :class:`StrictLoader`; malformed, ambiguous or alias-bombed text raises DataFileError."""
+    try:
+        loader = StrictLoader(text)
+        try:
+            node = loader.get_single_node()
+            if node is None:
+                return None
+            size = _expanded_nodes(node)
+            if size > MAX_YAML_NODES:
+                raise DataFileError(source, "<file>", f"expands to {size:,} nodes through its aliases (&/*), beyond "
+                                    f"the {MAX_YAML_NODES:,} a configuration file may have")
+            return loader.construct_document(node)
+        finally:
+            loader.dispose()
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        where = f"line {mark.line + 1}, column {mark.column + 1}: " if mark else ""
+        kind = "" if isinstance(exc, yaml.constructor.ConstructorError) else "malformed YAML: "
+        context = f"{exc.context} " if exc.context and kind else ""
+        raise DataFileError(source, "<file>", f"{kind}{where}{context}{exc.problem}") from None
+    except yaml.YAMLError as exc:
+        raise DataFileError(source, "<file>", f"malformed YAML: {exc}") from None
+    except RecursionError:
+        raise DataFileError(source, "<file>", "malformed YAML: nested too deeply") from None
 
 
 def load_yaml(path) -> dict:
@@ -85,10 +193,7 @@ def load_yaml(path) -> dict:
         line = path.read_bytes()[:exc.start].count(b"\n") + 1
         raise DataFileError(str(path), "<file>", f"is not UTF-8 text (byte 0x{exc.object[exc.start]:02x} at line "
                             f"{line}, offset {exc.start}); save it as UTF-8") from None
-    try:
-        data = yaml.load(text, Loader=_LOADER)
-    except yaml.YAMLError as exc:
-        raise DataFileError(str(path), "<file>", f"malformed YAML: {exc}") from None
+    data = parse_yaml(text, str(path))
     if not isinstance(data, dict):
         raise DataFileError(str(path), "<file>", "must be a YAML mapping at top level")
     return data
@@ -163,8 +268,26 @@ def number(data: dict, key: str, source: str, where: str = "", default=None) -> 
     key, factor = given[0]
     value = data[key]
     if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise DataFileError(source, prefix + key, f"must be a number, got {value!r}")
-    value = float(value)
+        raise DataFileError(source, prefix + key, f"must be a number, got {value!r}{text_hint(value)}")
+    value = float(value) * factor           # checked after the unit factor: 1e308 m2 is no finite ft2
     if value != value or value in (float("inf"), float("-inf")):
-        raise DataFileError(source, prefix + key, "must be finite")
-    return value * factor
+        raise DataFileError(source, prefix + key, f"must be finite, got {data[key]!r}"
+                            + (f" ({key} times {factor:g} is beyond the largest float)" if factor != 1.0 else ""))
+    return value
+
+
+def text_hint(value) -> str:
+    """Why a value that looks like a number was read as text (for a message that refuses it)."""
+    if not isinstance(value, str):
+        return ""
+    return (" (text: quoted values, base-60 like 45:30 and digit groups like 1_000 are not numbers; write a plain "
+            "decimal number such as 20000, 45.5 or 1.0e+308)")
+
+
+def flag(data: dict, key: str, source: str, where: str, default: bool) -> bool:
+    """A true/false field: only YAML's true or false (``yes``, ``"no"``, 1 or 0 are refused, never read as truthy)."""
+    value = data.get(key, default)
+    if not isinstance(value, bool):
+        prefix = f"{where}." if where else ""
+        raise DataFileError(source, prefix + key, f"must be true or false, got {value!r}")
+    return value

@@ -15,6 +15,19 @@ from .frames import t_bv, to_body, to_local
 from .rigid_body import earth_rate_body
 
 
+def check_latitude(lat_rad: float, what: str = "latitude") -> float:
+    """``lat_rad`` if it is a latitude (|lat| <= 90 deg); a value beyond a pole raises ValueError naming ``what``.
+
+    At a pole itself the longitude rate of eq. [RH 2.31] divides by cos(lat): the equations hold it with a guarded
+    cosine, so a run there is flown, but longitude and heading lose their meaning.
+    """
+    lat = float(lat_rad)
+    if not np.isfinite(lat) or abs(lat) > np.pi / 2 + 1e-12:
+        raise ValueError(f"{what} {np.degrees(lat):g} deg ({lat:g} rad) is not a latitude: give -90 to 90 deg "
+                         f"(-pi/2 to pi/2 rad)")
+    return lat
+
+
 def rigid_state(earth: Earth, *, h_ft: float, lat_rad: float = 0.0, lon_rad: float = 0.0,
                 phi_rad: float = 0.0, theta_rad: float = 0.0, psi_rad: float = 0.0,
                 velocity_fps=(0.0, 0.0, 0.0), velocity_axes: str = "body", velocity_reference: str = "inertial",
@@ -29,6 +42,7 @@ def rigid_state(earth: Earth, *, h_ft: float, lat_rad: float = 0.0, lon_rad: flo
     for k, v in values.items():
         if not np.isfinite(v):
             raise ValueError(f"initial condition {k} = {v} is not finite")
+    check_latitude(lat_rad, "initial latitude")
     vel = np.asarray(velocity_fps, dtype=float)
     rates = np.asarray(rates_rps, dtype=float)
     if vel.shape != (3,) or rates.shape != (3,) or not (np.all(np.isfinite(vel)) and np.all(np.isfinite(rates))):

@@ -41,7 +41,22 @@ class DataFileError(ValueError):
         super().__init__(f"{source}: field '{field_name}': {message}")
 
 
+def _refuse_non_numbers(entries, source: str, where: str) -> None:
+    """Refuse a table entry that is text or true/false: numpy would read "5" as 5.0 and true as 1.0."""
+    stack = [(entries, where)]
+    while stack:
+        item, at = stack.pop()
+        if isinstance(item, (list, tuple)):
+            stack.extend((x, f"{at}[{i}]") for i, x in enumerate(item))
+        elif isinstance(item, bool) or not isinstance(item, (int, float)):
+            hint = (" (text: a table holds numbers only; YAML reads quoted values, yes/no and base-60 like 45:30 as "
+                    "text)") if isinstance(item, str) else ""
+            raise DataFileError(source, at, f"must be a number, got {item!r}{hint}")
+
+
 _EXTRAPOLATIONS = ("clamp", "linear")
+# No coefficient, thrust or gust figure comes near this; 1e308 passes isfinite but overflows in the first product.
+MAX_TABLE_MAGNITUDE = 1e30
 # Lookups outside a grid by any stack in the process: lets TableExcursions.mark see in O(1) that nothing went out.
 _OUTSIDE_TOTAL = [0]
 _TABLE_KEYS = {"provenance", "axes", "values", "extrapolation", "units"}
@@ -81,6 +96,7 @@ class Table:
             raise DataFileError(source, f"{where}.extrapolation", f"must be one of {_EXTRAPOLATIONS}, got {extrap!r}")
         if "values" not in spec:
             raise DataFileError(source, f"{where}.values", "missing")
+        _refuse_non_numbers(spec["values"], source, f"{where}.values")
         try:
             values = np.asarray(spec["values"], dtype=float)
         except (TypeError, ValueError) as exc:
@@ -90,10 +106,13 @@ class Table:
             raise DataFileError(source, f"{where}.axes", "must map axis name -> breakpoint list")
         names, bps = [], []
         for axis_name, points in axes.items():
+            _refuse_non_numbers(points, source, f"{where}.axes.{axis_name}")
             try:
                 bp = np.asarray(points, dtype=float)
             except (TypeError, ValueError):
                 raise DataFileError(source, f"{where}.axes.{axis_name}", "breakpoints must be numbers") from None
+            if not np.all(np.isfinite(bp)):
+                raise DataFileError(source, f"{where}.axes.{axis_name}", f"breakpoints must be finite, got {points!r}")
             if bp.ndim != 1 or bp.size < 2:
                 raise DataFileError(source, f"{where}.axes.{axis_name}", "needs at least two breakpoints")
             if not np.all(np.diff(bp) > 0):
@@ -106,6 +125,10 @@ class Table:
                                 f"shape {values.shape} does not match axes {dict(zip(names, expected))}")
         if not np.all(np.isfinite(values)):
             raise DataFileError(source, f"{where}.values", "contains NaN or infinite entries")
+        if values.size and np.max(np.abs(values)) > MAX_TABLE_MAGNITUDE:
+            at = np.unravel_index(np.argmax(np.abs(values)), values.shape)
+            raise DataFileError(source, f"{where}.values{list(map(int, at))}", f"{values[at]:g} is beyond "
+                                f"{MAX_TABLE_MAGNITUDE:g} in magnitude: products of it overflow in the model")
         return cls(name, tuple(names), tuple(bps), values, provenance.strip(),
                    str(spec.get("units", "")), extrap, source)
 

@@ -19,6 +19,7 @@ On a full ROS 2 installation ``ros2 launch hsct_sim hsct_sim.launch.py config:=F
 """
 from __future__ import annotations
 
+import contextlib
 import signal
 import subprocess
 import sys
@@ -32,7 +33,7 @@ import yaml
 
 from ..core.config_io import config_dir
 from .environment import ros_environment
-from .shutdown import block_stop_signals
+from .shutdown import STOP_SIGNALS, block_stop_signals
 
 READY_LINE = "recorder: ready"    # hsct_sim.ros.recorder_node.READY_LINE (not imported: it needs rclpy)
 NODE_MODULES = {"dynamics": "hsct_sim.ros.dynamics_node", "recorder": "hsct_sim.ros.recorder_node",
@@ -139,14 +140,16 @@ class Launch:
 
     def start(self):
         for node in self.nodes:
-            # Started with SIGINT/SIGTERM blocked: one sent before the node took them over waits for it.
-            popen = subprocess.Popen(self.command(node), env=self.env, stdout=subprocess.PIPE,
-                                     stderr=subprocess.STDOUT, text=True, start_new_session=True,
-                                     preexec_fn=block_stop_signals)
-            proc = NodeProcess(node, popen)
+            # Started with SIGINT/SIGTERM blocked: one sent before the node took them over waits for it.  Here too,
+            # until the child is in self.procs: an interrupt between fork and that would leave it an orphan.
+            with _stop_signals_held():
+                popen = subprocess.Popen(self.command(node), env=self.env, stdout=subprocess.PIPE,
+                                         stderr=subprocess.STDOUT, text=True, start_new_session=True,
+                                         preexec_fn=block_stop_signals)
+                proc = NodeProcess(node, popen)
+                self.procs[node] = proc
             proc.thread = threading.Thread(target=self._pump, args=(proc,), daemon=True)
             proc.thread.start()
-            self.procs[node] = proc
             if node == "dynamics":
                 time.sleep(0.3)     # let it create its services before clients look for them
             if node == "recorder" and "controller" in self.nodes:
@@ -209,7 +212,8 @@ class Launch:
             try:
                 status = self._watch(t0)
             finally:
-                self.stop()
+                with _stop_signals_held(raise_after=False):     # a second Ctrl-C must not leave a node running
+                    self.stop()
             return self.write_results(status)
         finally:
             if main:
@@ -249,4 +253,25 @@ class Launch:
 
 def _raise_interrupt(signum, _frame):
     raise KeyboardInterrupt
+
+
+@contextlib.contextmanager
+def _stop_signals_held(raise_after: bool = True):
+    """SIGINT/SIGTERM in the block are kept and raised (KeyboardInterrupt) as it ends (or dropped: a stop
+    signal while the nodes are being stopped asks for what is happening already).
+
+    Not a signal mask: Python runs handlers in the main thread whichever thread the kernel picked (the pumps').
+    """
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    arrived = []
+    previous = {s: signal.signal(s, lambda signum, _frame: arrived.append(signum)) for s in STOP_SIGNALS}
+    try:
+        yield
+    finally:
+        for s, handler in previous.items():
+            signal.signal(s, handler)
+    if arrived and raise_after:
+        raise KeyboardInterrupt(signal.Signals(arrived[0]).name)
 

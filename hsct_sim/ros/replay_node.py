@@ -21,6 +21,7 @@ from rosgraph_msgs.msg import Clock
 from ..recording.messages import NS_PER_S
 from ..recording.reader import read_log
 from ..recording.replay_plan import ReplayOptions, add_arguments, plan
+from . import shutdown
 
 _MIN_LOOP_S = 0.1
 
@@ -93,7 +94,9 @@ def main(args=None) -> int:
         return 2
     if log.stopped_at:
         print(f"hsct-sim replay: log damaged; replaying what was readable: {log.stopped_at}", file=sys.stderr)
-    rclpy.init()
+    # Without rclpy's signal handlers: they shut the context down under a publishing loop ("publisher's context
+    # is invalid"); SIGINT/SIGTERM arrive as KeyboardInterrupt (hsct_sim.app.cli) and end the replay below.
+    shutdown.init_ros(None)
     node = ReplayNode(log, options, loop=args.loop)
     print(f"replaying {len(node.schedule)} messages of {args.log} at {options.rate:g}x", flush=True)
     try:

@@ -15,18 +15,19 @@ section from its ``maneuver_file``.  See ``config/scenarios/rocket_boost.yaml``.
 """
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from ..control.maneuvers import InputSchedule, check_timing, parse_maneuvers
 from ..control.pitch_program import PitchProgram, PitchProgramError, PitchProgramFeedback
-from ..core.config_io import beside, check_keys, config_file, load_yaml, number, require
-from ..core.initial_conditions import full_state, rigid_state
+from ..core.config_io import InputWarning, beside, check_keys, config_file, flag, load_yaml, number, require
+from ..core.initial_conditions import check_latitude, full_state, rigid_state
 from ..core.tables import DataFileError
 from ..core.turbulence import DrydenTurbulence
 from ..vehicle.model import AircraftModel
-from ..vehicle.model_config import build_model, flag
+from ..vehicle.model_config import build_model
 from ..vehicle.vehicle import Vehicle, load_vehicle
 from .simulation import TimeHistory, simulate
 
@@ -35,6 +36,9 @@ _TOP = {"name", "description", "provenance", "vehicle", "mass", "flags", "initia
 _IC = {"u_fps", "v_fps", "w_fps", "p_rps", "q_rps", "r_rps", "h_ft", "lat_deg", "lon_deg",
        "phi_deg", "theta_deg", "psi_deg", "velocity_axes", "velocity_reference", "rates_reference"}
 _INTEGRATION = {"method", "rate_hz", "duration_s"}
+# A run holds its input schedule for every step up front (23 inputs, 8 bytes each): 1e7 steps is ~2 GB.
+MAX_RATE_HZ = 1e6
+MAX_STEPS = 1e7
 
 
 @dataclass
@@ -79,6 +83,13 @@ def load_scenario(name_or_path) -> Scenario:
     ic = require(data, "initial_state", src)
     check_keys(ic, _IC, src, "initial_state")
     num = {k: number(ic, k, src, "initial_state", 0.0) for k in _IC if k.endswith(("_fps", "_rps", "_ft", "_deg"))}
+    try:
+        check_latitude(np.radians(num["lat_deg"]), "lat_deg")
+    except ValueError as exc:
+        raise DataFileError(src, "initial_state.lat_deg", str(exc)) from None
+    if abs(num["lat_deg"]) == 90.0:
+        warnings.warn(f"{src}: initial_state.lat_deg {num['lat_deg']:g} is a pole: longitude and heading are "
+                      "undefined there (eq. [RH 2.31] is held with a guarded cos(lat))", InputWarning, stacklevel=2)
     rigid = rigid_state(earth, h_ft=number(ic, "h_ft", src, "initial_state"),
                         lat_rad=np.radians(num["lat_deg"]), lon_rad=np.radians(num["lon_deg"]),
                         phi_rad=np.radians(num["phi_deg"]), theta_rad=np.radians(num["theta_deg"]),
@@ -114,15 +125,25 @@ def load_scenario(name_or_path) -> Scenario:
     rate = number(integ, "rate_hz", src, "integration", 40.0)
     if rate <= 0:
         raise DataFileError(src, "integration.rate_hz", "must be positive")
+    if rate > MAX_RATE_HZ:
+        raise DataFileError(src, "integration.rate_hz", f"{rate:g} Hz is beyond {MAX_RATE_HZ:g} Hz (a step of "
+                            f"{1 / MAX_RATE_HZ:g} s); no dynamics of these models needs it")
     duration = number(integ, "duration_s", src, "integration", 20.0)
-    if duration < 0:
-        raise DataFileError(src, "integration.duration_s", "must not be negative")
+    if duration <= 0:
+        raise DataFileError(src, "integration.duration_s", f"must be positive (the run's length, s), got {duration:g}")
+    if duration * rate > MAX_STEPS:
+        raise DataFileError(src, "integration.duration_s", f"{duration:g} s at {rate:g} Hz is {duration * rate:.3g} "
+                            f"steps, beyond the {MAX_STEPS:.0e} a run may take: shorten it or lower rate_hz")
     if 0 < duration < 0.5 / rate:
         raise DataFileError(src, "integration.duration_s", f"{duration:g} s is shorter than half a step "
                             f"(rate_hz {rate:g}, step {1 / rate:g} s): the run would take zero steps")
     check_timing(maneuvers, 1.0 / rate, duration, src)
     turb = data.get("turbulence") or {}
     check_keys(turb, {"seed"}, src, "turbulence")
+    seed = turb.get("seed", 0)
+    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
+        raise DataFileError(src, "turbulence.seed", f"must be a whole number >= 0 (the random stream's seed), "
+                            f"got {seed!r}")
     wind = data.get("wind_ned_fps")
     if wind is not None:
         wind = np.asarray(wind, dtype=float)
@@ -131,7 +152,7 @@ def load_scenario(name_or_path) -> Scenario:
     return Scenario(str(data.get("name", path.stem)), str(data.get("description", "")), vehicle, model, x0, u0,
                     maneuvers, str(integ.get("method", "euler")), 1.0 / rate,
                     duration,
-                    flag(f, "dryden", src, "flags", False), int(turb.get("seed", 0)), wind, tuple(names), src, data,
+                    flag(f, "dryden", src, "flags", False), seed, wind, tuple(names), src, data,
                     program)
 
 

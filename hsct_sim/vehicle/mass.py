@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..core.compiled import kernel, part
-from ..core.config_io import InputWarning, check_keys, has_number, number, require, require_mapping
+from ..core.config_io import InputWarning, check_keys, flag, has_number, number, require, require_mapping
 from ..core.kernel_data import KernelData
 from ..core.rigid_body import inertial_mass_matrix
 from ..core.tables import DataFileError
@@ -88,9 +88,7 @@ def parse_mass_sets(data: dict, src: str, geometry) -> tuple:
                             (number(spec, "xcg_bs_in", src, where) - geometry.lemac_bs_in)
                             / (geometry.cbar_ft * 12.0) * 100.0)
         check_physical(vals, geometry, src, where)
-        interp = spec.get("weight_interpolation", True)
-        if not isinstance(interp, bool):
-            raise DataFileError(src, f"{where}.weight_interpolation", f"must be true or false, got {interp!r}")
+        interp = flag(spec, "weight_interpolation", src, where, True)
         out[str(name)] = MassSet(str(name), description=str(spec.get("description", "")),
                                  weight_interpolation=interp, **vals)
     dry = data.get("dry_mass_set")
@@ -167,6 +165,25 @@ def _interpolated(sets: dict, weight_lbf) -> dict:
     return {k: np.interp(weight_lbf, wts, [getattr(s, k) for s in ordered]) for k in _INTERPOLATED}
 
 
+# Beyond the interpolation sets' weights the CG and inertias are the edge set's: a little beyond (a
+# dispersion, a fuel margin) is warned; farther, the aircraft flown would not be the one asked for.
+_WEIGHT_MARGIN = 0.10
+
+
+def _check_weight_range(sets: dict, weight_lbf: float, source: str) -> None:
+    ordered = sorted((s for s in sets.values() if s.weight_interpolation), key=lambda s: s.weight_lbf)
+    lo, hi = ordered[0], ordered[-1]
+    if lo.weight_lbf <= weight_lbf <= hi.weight_lbf:
+        return
+    edge = lo if weight_lbf < lo.weight_lbf else hi
+    text = (f"weight_lbf {weight_lbf:g} is outside the mass sets' {lo.weight_lbf:g}-{hi.weight_lbf:g} lbf "
+            f"({lo.name} to {hi.name}), where the CG and inertias would be set {edge.name!r}'s")
+    if not (1 - _WEIGHT_MARGIN) * lo.weight_lbf <= weight_lbf <= (1 + _WEIGHT_MARGIN) * hi.weight_lbf:
+        raise ValueError(f"{source}: field 'weight_lbf': {text}; give a weight within "
+                         f"{_WEIGHT_MARGIN:.0%} of that range, or a mass set (autowt true)")
+    warnings.warn(f"{source}: field 'weight_lbf': {text}", InputWarning, stacklevel=3)
+
+
 def _cg_station_and_arc(geometry, xcg_pmac, ycg_bl_in, zcg_wl_in):
     """CG body station (in) and the CG-to-ARC vector r_arc (ft, body axes) of section 3.3."""
     xcg_bs = geometry.lemac_bs_in + np.asarray(xcg_pmac) / 100.0 * geometry.cbar_ft * 12.0
@@ -200,6 +217,7 @@ def mass_properties(sets: dict, geometry, g0_fps2: float, mass_set: str | None =
     else:
         if weight_lbf is None or not np.isfinite(weight_lbf) or weight_lbf <= 0:
             raise ValueError(f"{source}: field 'weight_lbf': a positive gross weight is required when autowt is false")
+        _check_weight_range(sets, float(weight_lbf), source)
         props = {k: float(v) for k, v in _interpolated(sets, weight_lbf).items()}
         props["weight_lbf"] = float(weight_lbf)
     if not autocg:

@@ -6,7 +6,7 @@ the file and field.
 """
 from __future__ import annotations
 
-from ..core.config_io import check_keys, number
+from ..core.config_io import check_keys, flag, number
 from ..core.tables import DataFileError
 from .mass import mass_properties
 from .model import AircraftModel, ModelOptions
@@ -15,14 +15,6 @@ from .vehicle import Vehicle, load_vehicle
 MASS_KEYS = {"mass_set", "autowt", "autocg", "weight_lbf", "xcg_pmac", "ycg_bl_in", "zcg_wl_in"}
 MODEL_FLAGS = {"rigid", "tlimit", "rotation", "translational_form"}
 SENSOR_KEYS = {"name", "bs_in", "bl_in", "wl_in"}
-
-
-def flag(data: dict, key: str, src: str, where: str, default: bool) -> bool:
-    """A true/false field (a string or number is refused, not read as truthy)."""
-    value = data.get(key, default)
-    if not isinstance(value, bool):
-        raise DataFileError(src, f"{where}.{key}", f"must be true or false, got {value!r}")
-    return value
 
 
 def build_model(vehicle: Vehicle | str, mass: dict | None, flags: dict | None, sensors=None, src: str = "",
@@ -48,6 +40,10 @@ def build_model(vehicle: Vehicle | str, mass: dict | None, flags: dict | None, s
     for i, s in enumerate(sensors or []):
         where = f"sensors[{i}]"
         check_keys(s, SENSOR_KEYS, src, where)
-        names.append(str(s.get("name", f"s{i + 1}")))
+        name = str(s.get("name", f"s{i + 1}"))
+        if name in names:
+            raise DataFileError(src, f"{where}.name", f"sensor {name!r} is named twice (also sensors[{names.index(name)}]): "
+                                "its CSV columns and topics would clash; give each sensor its own name")
+        names.append(name)
         locs.append([number(s, k, src, where) for k in ("bs_in", "bl_in", "wl_in")])
     return AircraftModel(vehicle, mp, earth, options, locs), tuple(names)

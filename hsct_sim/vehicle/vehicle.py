@@ -26,6 +26,8 @@ import hashlib
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import numpy as np
+
 from ..core.config_io import check_keys, config_file, load_yaml, require
 from ..core.earth import Earth
 from ..core.tables import DataFileError
@@ -46,6 +48,13 @@ def _refh_tabular(spec: dict, geometry: Geometry, src: str, base: Path, files: l
     if tuple(aero.surface_names) != geometry.surface_names:
         raise DataFileError(src, "geometry.surfaces", f"surface list {geometry.surface_names} differs from the aero "
                                                       f"data's {tuple(aero.surface_names)}")
+    # The coefficients are referred to the aero file's S, b and cbar; the kernels multiply by the geometry's.
+    for key, mine in (("S_ft2", geometry.s_ft2), ("b_ft", geometry.b_ft), ("cbar_ft", geometry.cbar_ft)):
+        theirs = getattr(aero, key)
+        if not np.isclose(theirs, mine, rtol=1e-6, atol=0.0):
+            raise DataFileError(str(path), f"reference.{key}", f"{theirs:g} differs from the geometry's "
+                                f"{key.lower()} {mine:g} ({src}): the coefficients are referred to this value, the "
+                                "forces use the geometry's; make them equal")
     return aero
 
 

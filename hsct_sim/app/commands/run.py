@@ -48,6 +48,8 @@ class ProgressBar:
 
 
 def run(args) -> int:
+    if args.index is not None and args.from_campaign is None:
+        raise ValueError(f"--index {args.index} picks a run of a campaign: give --from-campaign RESULT too")
     if args.from_campaign is not None:
         from ...campaign.single_run import rerun_text
         print(rerun_text(args.from_campaign, args.index, args.out))

@@ -50,7 +50,8 @@ def add_arguments(parser) -> None:
     parser.add_argument("--fixed", action="append", metavar="NAME=DEG", help="hold an input at a value (repeat)")
     parser.add_argument("--limit", action="append", metavar="NAME=MIN:MAX",
                         help="limit a trim variable (alpha_deg, ...), parameter (thrust, ...) or input (repeat)")
-    parser.add_argument("--max-iterations", type=int, default=100)
+    parser.add_argument("--max-iterations", type=int, default=None,
+                        help="iteration limit (default: the case's, else 100)")
     parser.add_argument("--json", help="write the result as JSON")
 
 
@@ -58,14 +59,16 @@ def build(args):
     """(model, request, x_guess, u_guess) from the command line."""
     import numpy as np
 
-    from ...analysis.cases import load_case, trim_request
+    from ...analysis.cases import load_case, request_spec, trim_request
     from ...vehicle.model_config import build_model
     x_guess = None
     if args.case:
         case = load_case(args.case)
+        if case.request is None:
+            raise ValueError(f"{case.source}: field 'trim': the case has no trim section, so there is nothing to trim "
+                             "(give one: option, targets, ...)")
         model, x_guess, u_base = case.model, case.x_guess, case.u_guess
-        spec = {"option": case.request.option, "targets": dict(case.request.targets),
-                "fixed_inputs": dict(case.request.fixed_inputs), "limits": dict(case.request.limits)}
+        spec = request_spec(case.request)       # the case's own iterations, tolerances and gearing, overridden below
         surfaces = {}
     else:
         if args.scenario:
@@ -94,7 +97,8 @@ def build(args):
     spec["fixed_inputs"].update({k: _number(v, f"--fixed {k}") for k, v in _pairs(args.fixed, "--fixed").items()})
     for k, v in _pairs(args.limit, "--limit").items():
         spec["limits"][k] = _range(v, f"--limit {k}")
-    spec["max_iterations"] = args.max_iterations
+    if args.max_iterations is not None:
+        spec["max_iterations"] = args.max_iterations
     request, u_guess = trim_request(spec, model, u_base, "command line")
     return model, request, x_guess, u_guess
 

@@ -223,6 +223,9 @@ class Engines(PlaEngines):
         for k in ("lead_lag_zero_rad_s", "lead_lag_pole_rad_s", "lag_pole_rad_s", "rate_limit_deg_s"):
             if vals[k] <= 0:
                 raise DataFileError(src, f"dynamics.{k}", "must be positive")
+        if vals["pla_min_deg"] >= vals["pla_max_deg"]:
+            raise DataFileError(src, "dynamics.pla_min_deg", f"PLA travel {vals['pla_min_deg']:g} to "
+                                f"{vals['pla_max_deg']:g} deg is reversed or empty: pla_min_deg must be below pla_max_deg")
         return cls(tuple(names), np.array(pos), np.array(axes), tmax, tmin,
                    number(off, "thrust_max_lbf", src, "tlimit_off"), number(off, "thrust_min_lbf", src, "tlimit_off"),
                    vals["lead_lag_zero_rad_s"], vals["lead_lag_pole_rad_s"], vals["lag_pole_rad_s"],
