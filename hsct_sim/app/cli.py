@@ -5,15 +5,9 @@ Each command module defines ``HELP`` (one line), ``add_arguments(parser)`` and
 """
 from __future__ import annotations
 
-import argparse
-import errno
-import importlib
 import os
-import pkgutil
 import signal
 import sys
-import threading
-import warnings
 from pathlib import Path
 
 STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM)
@@ -36,6 +30,13 @@ if _started_as_command():
     # Before the heavy imports below (numpy, numba: most of a second); a shell's `&` may also have left SIGINT ignored.
     for _s in STOP_SIGNALS:
         signal.signal(_s, _exit_starting)
+
+import argparse  # noqa: E402
+import errno  # noqa: E402
+import importlib  # noqa: E402
+import pkgutil  # noqa: E402
+import threading  # noqa: E402
+import warnings  # noqa: E402
 
 from ..core.tables import DataFileError  # noqa: E402
 from ..sim.simulation import SimulationError  # noqa: E402

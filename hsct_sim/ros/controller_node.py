@@ -34,8 +34,7 @@ from pathlib import Path
 
 from . import environment, shutdown
 
-if __name__ == "__main__":
-    shutdown.install()      # before the heavy imports (numpy too): a stop signal during start-up is a stop too
+shutdown.install_if_started(__name__)      # before the heavy imports (numpy too): a stop signal in start-up is a stop
 environment.apply_defaults()
 
 import numpy as np  # noqa: E402

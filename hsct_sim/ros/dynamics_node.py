@@ -52,8 +52,7 @@ import traceback
 
 from . import environment, shutdown
 
-if __name__ == "__main__":
-    shutdown.install()      # before the heavy imports (numpy too): a stop signal during start-up is a stop too
+shutdown.install_if_started(__name__)      # before the heavy imports (numpy too): a stop signal in start-up is a stop
 environment.apply_defaults()
 
 import numpy as np  # noqa: E402
@@ -69,6 +68,8 @@ from sensor_msgs.msg import Imu  # noqa: E402
 from std_srvs.srv import Trigger  # noqa: E402
 from tf2_msgs.msg import TFMessage  # noqa: E402
 
+from ..core import state as S  # noqa: E402
+from ..core.initial_conditions import check_latitude  # noqa: E402
 from ..recording import topics as T  # noqa: E402
 from ..sim.stepper import SimEngine, StepRefused  # noqa: E402
 from . import analysis_services as analysis  # noqa: E402
@@ -116,6 +117,7 @@ class DynamicsNode(ConfiguredNode):
         rate = 1.0 / self.engine.dt_s
         self._every = {name: (1 if hz <= 0 else max(1, int(round(rate / hz))))
                        for name, hz in self.cfg.publish_rate_hz.items()}
+        self.refuse_duplicate()          # before publishing: a second "dynamics" would interleave two aircraft
         self._create_publishers()
         self._create_command_interface()
         self._create_simulation_services()
@@ -624,6 +626,7 @@ class DynamicsNode(ConfiguredNode):
                     u = self.engine.u.copy()
             else:
                 raise ValueError(f"source must be 'initial', 'state' or 'trim', got {req.source!r}")
+            check_latitude(x[S.LAT], "state lat")
             vals = np.asarray(req.inputs, float)
             if req.input_names:
                 idx, v = validate(self.limits, req.input_names, vals, "reset inputs")

@@ -2,6 +2,8 @@
 from __future__ import annotations
 
 import math
+import os
+import time
 
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor, ParameterType, SetParametersResult
 from rclpy.node import Node
@@ -12,6 +14,30 @@ ROS_OWN = frozenset({"use_sim_time", "start_type_description_service"})
 _TYPES = {"bool": ParameterType.PARAMETER_BOOL, "integer": ParameterType.PARAMETER_INTEGER,
           "double": ParameterType.PARAMETER_DOUBLE, "string": ParameterType.PARAMETER_STRING,
           "double_array": ParameterType.PARAMETER_DOUBLE_ARRAY}
+
+
+# Discovery on loopback showed a new process the graph's nodes in 0.3-1.6 s (2 loaded cores): the time, from
+# the node's creation, it looks for another of its name (the dynamics node's own loading takes most of it).
+DUPLICATE_WAIT_S = 2.0
+
+
+def check_parameter(name: str, kind: str, value, low, high) -> None:
+    """A given parameter value against its kind and range: a ValueError the node reports as a configuration error
+    (rclpy's own read "expected '3' got '4'" or an InvalidParameterValueException traceback)."""
+    shown = f"{name}:={value!r}"
+    if kind == "any":
+        return
+    ok = {"bool": lambda v: isinstance(v, bool),
+          "integer": lambda v: isinstance(v, int) and not isinstance(v, bool),
+          "double": lambda v: isinstance(v, (int, float)) and not isinstance(v, bool),
+          "string": lambda v: isinstance(v, str),
+          "double_array": lambda v: isinstance(v, (list, tuple)) and all(
+              isinstance(x, (int, float)) and not isinstance(x, bool) for x in v)}[kind]
+    if not ok(value):
+        raise ValueError(f"parameter {shown}: must be a {kind.replace('_', ' ')}, got a {type(value).__name__}")
+    if low is not None and kind in ("double", "integer"):
+        if not (math.isfinite(value) and low <= value <= high):
+            raise ValueError(f"parameter {shown}: outside its range {low:g} to {high:g}")
 
 
 class ConfiguredNode(Node):
@@ -27,6 +53,7 @@ class ConfiguredNode(Node):
         super().__init__(name, **kwargs)
         self.params = {k: p.value for k, p in self._parameter_overrides.items() if k not in ROS_OWN}
         self._live = {}
+        self._created = time.monotonic()
 
     def declare(self, specs, prefixed=(), on_change=None) -> None:
         """Declare ``specs`` (:class:`hsct_sim.ros.config.ParameterSpec`) and each given ``prefix<name>``.
@@ -48,6 +75,8 @@ class ConfiguredNode(Node):
 
     def _declare_one(self, name, kind, default, text, low, high, live):
         value = self.params.get(name, default)
+        if name in self.params:
+            check_parameter(name, kind, value, low, high)
         d = ParameterDescriptor(name=name, description=text, read_only=not live)
         if kind == "any":
             d.dynamic_typing = True
@@ -64,6 +93,23 @@ class ConfiguredNode(Node):
         self.declare_parameter(name, value, d, ignore_override=True)
         if live:
             self._live[name] = kind
+
+    def refuse_duplicate(self, wait_s: float = DUPLICATE_WAIT_S) -> None:
+        """Refuse to run beside another node of this name (its subscribers would get two aircraft interleaved).
+
+        Waits until ``wait_s`` after the node was created, for discovery to show the graph.  Two nodes started
+        within that time of each other may both miss the other.
+        """
+        me = (self.get_name(), self.get_namespace())
+        while True:
+            count = sum(1 for n in self.get_node_names_and_namespaces() if n == me)
+            if count > 1:
+                raise ValueError(f"another node named {me[1].rstrip('/')}/{me[0]} is running on this ROS graph "
+                                 f"(ROS_DOMAIN_ID={os.environ.get('ROS_DOMAIN_ID', '0')}): stop it, or give this one "
+                                 "another name (-r __node:=NAME) or namespace (-r __ns:=/NS), or another domain")
+            if time.monotonic() - self._created >= wait_s:
+                return
+            time.sleep(0.05)
 
     def _apply_live(self, parameters: list[Parameter]) -> SetParametersResult:
         # rclpy has checked type, range and read-only by now; NaN is outside every range.

@@ -33,8 +33,7 @@ from pathlib import Path
 
 from . import environment, shutdown
 
-if __name__ == "__main__":
-    shutdown.install()      # before the heavy imports: a stop signal during start-up is a stop too
+shutdown.install_if_started(__name__)      # before the heavy imports: a stop signal during start-up is a stop too
 environment.apply_defaults()
 
 from rclpy.callback_groups import CallbackGroup  # noqa: E402

@@ -172,6 +172,16 @@ def install() -> StopSignals:
     return SIGNALS.install()
 
 
+def install_if_started(module_name: str) -> None:
+    """:func:`install` when this process was started to run the node module ``module_name``: as ``python -m``
+    (``__main__``) or through its console script or ament executable (``dynamics_node``, as ``ros2 run`` starts
+    it), whose own imports would otherwise leave the first second to Python's default handlers."""
+    main = sys.modules.get("__main__")
+    script = os.path.basename(getattr(main, "__file__", "") or "")
+    if module_name == "__main__" or script == module_name.rpartition(".")[2]:
+        install()
+
+
 def init_ros(argv) -> None:
     """rclpy.init without rclpy's signal handlers (this module's take their place)."""
     import rclpy
@@ -213,9 +223,10 @@ def run_node(make, argv=None, what: str = "node", config_errors: tuple = (ValueE
     status = 1
     try:
         init_ros(argv)
+        from rclpy.exceptions import ParameterException
         try:
             node = make()
-        except config_errors as exc:
+        except config_errors + (ParameterException,) as exc:
             print(f"hsct_sim {what}: configuration error: {exc}", file=sys.stderr, flush=True)
             status = 2
         else:

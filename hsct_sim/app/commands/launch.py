@@ -37,6 +37,8 @@ def run(args) -> int:
         print("\n".join(launch_configs()))
         return 0
     try:
+        if not 0 <= args.timeout < float("inf"):
+            raise LaunchError(f"--timeout {args.timeout:g}: give seconds >= 0 (0: no time-out)")
         record = bool(args.record or args.out)
         config = resolve(args.scenario, record=record)
         overrides = {"dynamics": {}, "recorder": {}}
@@ -53,8 +55,6 @@ def run(args) -> int:
             overrides["recorder"].update(foxglove_port=int(args.foxglove), foxglove_host=args.foxglove_host)
         skip = tuple(n for n, off in (("controller", args.no_controller or args.dynamics_only),
                                       ("recorder", args.no_recorder or (args.dynamics_only and not record))) if off)
-        if not (args.timeout >= 0 and args.timeout < float("inf")):
-            raise LaunchError(f"--timeout {args.timeout:g}: give seconds >= 0 (0: no time-out)")
         launch = Launch(config, overrides, skip=skip, domain_id=args.domain_id, timeout_s=args.timeout)
     except LaunchError as exc:
         print(f"hsct-sim launch: error: {exc}")

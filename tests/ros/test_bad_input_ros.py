@@ -1,0 +1,50 @@
+"""Issue 27, ROS side: parameters out of range are the node's own configuration error (exit 2, one line), and a
+second dynamics node of the same name refuses to start.
+
+Before: ``real_time_factor:=1e9``, ``turbulence_seed:=-5``, the controller's ``exit_after_s:=-1.0`` and the
+recorder's ``foxglove_port:=70000`` were rclpy InvalidParameterValueException tracebacks; a type error read
+"expected '3' got '4'"; two dynamics nodes of one name ran side by side and a subscriber saw two aircraft
+interleaved (altitude 20,000/58,000 ft, time going back 96 times in 6 s).
+"""
+from __future__ import annotations
+
+import subprocess
+import time
+
+import pytest
+from ros_e2e_support import ROS_MISSING
+
+if ROS_MISSING:
+    pytest.skip(ROS_MISSING, allow_module_level=True)
+
+pytestmark = pytest.mark.slow
+
+DYNAMICS = {"scenario": "yaw_doublet", "real_time_factor": 1.0}
+
+
+@pytest.mark.parametrize("node, params, words", [
+    ("dynamics", dict(DYNAMICS, real_time_factor=1e9), "parameter real_time_factor:=1000000000.0: outside its range"),
+    ("dynamics", dict(DYNAMICS, turbulence_seed=-5), "parameter turbulence_seed:=-5: outside its range -1 to"),
+    ("dynamics", dict(DYNAMICS, lockstep="yes"), "parameter lockstep must be bool, got 'yes'"),
+    ("dynamics", dict(DYNAMICS, rate_hz="fast"), "parameter rate_hz"),
+    ("controller", {"trim.option": "none", "exit_after_s": -1.0}, "parameter exit_after_s:=-1.0: outside its range"),
+    ("recorder", {"scenario": "", "foxglove_port": 70000}, "parameter foxglove_port:=70000: outside its range"),
+])
+def test_parameter_out_of_range_is_a_configuration_error(nodes, node, params, words):
+    proc = nodes.start(node, params)
+    assert proc.wait(timeout=60) == 2, nodes.log(proc)
+    log = nodes.log(proc)
+    assert f"hsct_sim {node} node: configuration error: {words}" in log, log
+    assert "Traceback" not in log
+
+
+def test_second_dynamics_node_of_the_same_name_refuses(nodes, client):
+    first = nodes.start("dynamics", DYNAMICS)
+    client.wait_for(lambda: ("dynamics", "/hsct") in client.node.get_node_names_and_namespaces(), 60, "the first")
+    second = nodes.start("dynamics", DYNAMICS)
+    assert second.wait(timeout=60) == 2, nodes.log(second)
+    assert "another node named /hsct/dynamics is running on this ROS graph" in nodes.log(second)
+    time.sleep(0.5)
+    assert first.poll() is None, nodes.log(first)           # the one that was there keeps running
+    with pytest.raises(subprocess.TimeoutExpired):
+        first.wait(timeout=0.1)

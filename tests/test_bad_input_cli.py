@@ -1,0 +1,163 @@
+"""Issue 27: the command line's silent wrong answers, tracebacks and signals.
+
+Before: ``trim --case`` dropped the case's max_iterations, tolerances and gearing (CONVERGED after 3
+iterations where ``linmod --case`` said NOT CONVERGED after 1); latitudes of 95 and 100 deg were flown and
+trimmed; a turbulence seed of 1.7 became 1; ``duration_s: 0`` ran zero steps; ``rate_hz: 1e308`` was an
+OverflowError; ``run --index 3`` alone was ignored; ``launch --timeout -5`` accepted; an output that could not
+be written was a traceback; SIGTERM to ``hsct-sim run`` lost everything (rc -15), and a signal in the first
+second was a KeyboardInterrupt traceback.
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import signal
+import subprocess
+import sys
+import time
+import warnings
+from pathlib import Path
+
+import pytest
+
+from hsct_sim.analysis.cases import load_case
+from hsct_sim.app.cli import main
+from hsct_sim.app.commands import trim as trim_command
+from hsct_sim.core.config_io import InputWarning
+from hsct_sim.core.tables import DataFileError
+from hsct_sim.sim.scenario import load_scenario
+
+ROOT = Path(__file__).resolve().parents[1]
+CONFIG = ROOT / "config"
+YAW = (CONFIG / "scenarios" / "yaw_doublet.yaml").read_text()
+
+
+def _scenario(tmp_path, old, new, name="scenario.yaml"):
+    assert old in YAW
+    text = YAW.replace("vehicle: refh", f"vehicle: {CONFIG / 'vehicles' / 'refh.yaml'}").replace(old, new, 1)
+    path = tmp_path / name
+    path.write_text(text)
+    return path
+
+
+@pytest.mark.parametrize("old, new, field, words", [
+    ("lat_deg: 0.0", "lat_deg: 95.0", "initial_state.lat_deg", "95 deg (1.65806 rad) is not a latitude"),
+    ("lat_deg: 0.0", "lat_deg: -91.0", "initial_state.lat_deg", "is not a latitude: give -90 to 90 deg"),
+    ("rate_hz: 40.0", "rate_hz: 1.0e+308", "integration.rate_hz", "is beyond 1e+06 Hz"),
+    ("duration_s: 20.0", "duration_s: 0.0", "integration.duration_s", "must be positive"),
+    ("duration_s: 20.0", "duration_s: 1.0e+9", "integration.duration_s", "4e+10 steps, beyond the 1e+07"),
+    ("dryden: false}", "dryden: true}\nturbulence: {seed: 1.7}", "turbulence.seed", "whole number >= 0"),
+    ("dryden: false}", "dryden: true}\nturbulence: {seed: -5}", "turbulence.seed", "whole number >= 0"),
+])
+def test_scenario_refused_naming_the_field(tmp_path, old, new, field, words):
+    path = _scenario(tmp_path, old, new)
+    with pytest.raises(DataFileError) as info:
+        load_scenario(path)
+    assert info.value.source == str(path) and info.value.field_name == field and words in str(info.value)
+
+
+def test_the_pole_is_flown_with_a_warning(tmp_path):
+    with pytest.warns(InputWarning, match="lat_deg 90 is a pole"):
+        sc = load_scenario(_scenario(tmp_path, "lat_deg: 0.0", "lat_deg: 90.0"))
+    assert sc.x0[7] == pytest.approx(3.141592653589793 / 2)
+
+
+def test_trim_at_an_impossible_latitude_refused(capsys):
+    assert main(["trim", "--option", "straight_level", "--mach", "0.9", "--h-ft", "30000", "--lat-deg", "100"]) == 2
+    assert "target lat_deg 100 deg (1.74533 rad) is not a latitude" in capsys.readouterr().err
+
+
+def _trim_args(*argv):
+    parser = argparse.ArgumentParser()
+    trim_command.add_arguments(parser)
+    return parser.parse_args(list(argv))
+
+
+def test_trim_case_keeps_the_case_request(tmp_path):
+    text = (CONFIG / "cases" / "fig9_2_trim.yaml").read_text()
+    assert "trim:" in text and "max_iterations" not in text
+    path = tmp_path / "case.yaml"
+    path.write_text(text.replace("trim:", "trim:\n  max_iterations: 1\n  tolerance: {u_dot_fps2: 1.0e-9}", 1))
+    case = load_case(path)
+    _, request, _, _ = trim_command.build(_trim_args("--case", str(path)))
+    assert request.max_iterations == 1 == case.request.max_iterations
+    assert request.tolerance == case.request.tolerance == {"u_dot_fps2": 1e-9}
+    assert request.gearing == case.request.gearing
+    _, request, _, _ = trim_command.build(_trim_args("--case", str(path), "--max-iterations", "7"))
+    assert request.max_iterations == 7
+
+
+def test_trim_case_without_trim_and_scalar_limits(tmp_path, capsys):
+    text = (CONFIG / "cases" / "fig9_2_trim.yaml").read_text()
+    start = text.index("trim:")
+    end = text.index("\n", text.index("\n", start) + 1)
+    rest = [ln for ln in text[start:].splitlines()[1:] if ln.startswith(" ")]
+    no_trim = text[:start] + "\n".join(ln for ln in text[start:].splitlines()
+                                       if not (ln.startswith("trim:") or ln in rest)) + "\n"
+    assert end > start and "trim:" not in no_trim
+    path = tmp_path / "case.yaml"
+    path.write_text(no_trim)
+    assert main(["trim", "--case", str(path)]) == 2
+    assert "field 'trim': the case has no trim section" in capsys.readouterr().err
+    path.write_text(text.replace("trim:", "trim:\n  limits: {alpha_deg: 5}", 1))
+    with pytest.raises(DataFileError, match=r"trim.limits.alpha_deg'?: must be \[min, max\], got 5"):
+        load_case(path)
+
+
+def test_index_without_campaign_and_negative_launch_timeout(capsys):
+    assert main(["run", "--index", "3"]) == 2
+    assert "--index 3 picks a run of a campaign: give --from-campaign" in capsys.readouterr().err
+    assert main(["launch", "yaw_doublet", "--timeout", "-5"]) == 2
+    assert "--timeout -5: give seconds >= 0" in capsys.readouterr().out
+
+
+def test_output_that_cannot_be_written_is_one_line(tmp_path, capsys):
+    folder = tmp_path / "a_folder"
+    folder.mkdir()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        rc = main(["trim", "--case", "fig9_2_trim", "--json", str(folder)])
+    err = capsys.readouterr().err
+    assert rc == 2 and err.count("\n") == 1 and str(folder) in err and "Is a directory" in err
+
+
+def _hsct_sim(args, cwd, preexec=None):
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    script = Path(sys.executable).with_name("hsct-sim")
+    cmd = [str(script)] if script.exists() else [sys.executable, "-m", "hsct_sim.app.cli"]
+    return subprocess.Popen(cmd + args, cwd=cwd, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=preexec)
+
+
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
+def test_signal_while_starting_exits_130_without_traceback(tmp_path, sig):
+    proc = _hsct_sim(["trim"], tmp_path)
+    time.sleep(0.4)                            # inside the imports (numpy, numba: about a second)
+    proc.send_signal(sig)
+    out, err = proc.communicate(timeout=10)
+    assert proc.returncode == 130, err
+    assert "Traceback" not in err
+
+
+def _ignore_sigint():
+    signal.signal(signal.SIGINT, signal.SIG_IGN)      # what a shell's `&` does to a background job
+
+
+@pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGINT])
+def test_signal_during_a_run_keeps_what_was_computed(tmp_path, sig):
+    path = _scenario(tmp_path, "duration_s: 20.0", "duration_s: 20000.0", "long.yaml")
+    proc = _hsct_sim(["run", str(path), "--progress", "--record-every", "400", "--out", str(tmp_path / "out")],
+                     tmp_path, preexec=_ignore_sigint)
+    seen = ""
+    while "step" not in seen:                 # the progress bar: stepping has begun
+        ch = proc.stderr.read(1)
+        assert ch, "the run ended before it stepped"
+        seen += ch
+    proc.send_signal(sig)
+    start = time.monotonic()
+    out, err = proc.communicate(timeout=30)
+    assert time.monotonic() - start < 10
+    assert proc.returncode == 130, seen + err
+    assert "interrupted" in err and "Traceback" not in err
+    csv = list((tmp_path / "out").glob("*.csv"))
+    assert csv and len(csv[0].read_text().splitlines()) > 2
