@@ -113,3 +113,16 @@ def test_cli_workers_zero_is_an_error(tmp_path, capsys):
         warnings.simplefilter("ignore")
         rc = main(["campaign", "montecarlo", str(spec_path), "--workers", "0", "--out", str(tmp_path / "o")])
     assert rc == 2 and "--workers 0: give a whole number >= 1" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("address, words", [("127.0.0.1:1", "no Ray cluster answers there"),
+                                            ("nonsense", "give auto, local or HOST:PORT")])
+def test_ray_address_checked_before_ray_dials(tmp_path, address, words):
+    """Issue 27: `--ray 127.0.0.1:1` made Ray connect to the machine's outward address, then an
+    AuthenticationError traceback."""
+    ray = pytest.importorskip("ray")
+    spec_path, _ = _tiny_campaign(tmp_path)
+    assert not ray.is_initialized()
+    with pytest.raises(CampaignError, match=words):
+        run_campaign(load_campaign(spec_path), tmp_path / "out", ray_address=address, workers=1)
+    assert not ray.is_initialized()                 # refused before Ray dialled anything

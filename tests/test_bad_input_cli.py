@@ -161,3 +161,75 @@ def test_signal_during_a_run_keeps_what_was_computed(tmp_path, sig):
     assert "interrupted" in err and "Traceback" not in err
     csv = list((tmp_path / "out").glob("*.csv"))
     assert csv and len(csv[0].read_text().splitlines()) > 2
+
+
+def _short_run(tmp_path):
+    return _scenario(tmp_path, "duration_s: 20.0", "duration_s: 0.5", "short.yaml")
+
+
+def test_two_runs_into_one_out_folder_are_refused(tmp_path, capsys):
+    from hsct_sim.app.workflows import output_lock
+    out = tmp_path / "out"
+    out.mkdir()
+    with output_lock(out):                        # another run holds the folder
+        assert main(["run", str(_short_run(tmp_path)), "--out", str(out)]) == 2
+    assert f"--out {out}: another hsct-sim run is writing there (pid {os.getpid()})" in capsys.readouterr().err
+    assert main(["run", str(_short_run(tmp_path)), "--out", str(out)]) == 0
+    assert (out / "yaw_doublet_check_case_euler.csv").exists()
+
+
+def test_output_that_fails_is_reported_and_the_rest_written(tmp_path, capsys):
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "yaw_doublet_check_case.png").mkdir()          # the PNG's name taken by a folder with a file in it
+    (out / "yaw_doublet_check_case.png" / "keep").write_text("x")
+    rc = main(["run", str(_short_run(tmp_path)), "--out", str(out)])
+    text = capsys.readouterr()
+    assert (out / "yaw_doublet_check_case.png" / "keep").read_text() == "x"     # not removed to make room
+    assert rc == 1 and "not written: " in text.out and "yaw_doublet_check_case.png" in text.out
+    assert "Traceback" not in text.err
+    for name in ("yaw_doublet_check_case_euler.csv", "yaw_doublet_check_case_euler_report.json"):
+        assert (out / name).stat().st_size > 0 and f"  {out / name}" in text.out
+    assert not list(out.glob(".partial*"))                 # no temporary left behind
+
+
+def test_out_that_is_a_file_is_refused(tmp_path, capsys):
+    target = tmp_path / "a_file"
+    target.write_text("x")
+    assert main(["run", str(_short_run(tmp_path)), "--out", str(target)]) == 2
+    assert "is a file, not a folder" in capsys.readouterr().err
+
+
+def test_maneuver_fields_refused_or_warned(tmp_path):
+    with pytest.raises(DataFileError, match=r"maneuvers\[0\].inputs'?: names no input"):
+        load_scenario(_scenario(tmp_path, "inputs: [DRUD1, DRUD2, DRUD3]", "inputs: []"))
+    path = _scenario(tmp_path, "amplitude_deg: 10.0, duration_s: 1.0", "amplitude_deg: 10.0, duration_s: 0.03")
+    with pytest.warns(InputWarning, match=r"0.03 s is 1.2 steps of 0.025 s, not a whole number"):
+        load_scenario(path)
+
+
+def test_decimated_summary_says_so(tmp_path, capsys):
+    path = _scenario(tmp_path, "duration_s: 20.0", "duration_s: 3.0", "dec.yaml")
+    assert main(["run", str(path), "--record-every", "7", "--out", str(tmp_path / "out")]) == 0
+    text = capsys.readouterr().out
+    assert "every figure above is from the recorded samples, every 7th step (--record-every 7)" in text
+    assert "last recorded state, t = 2.975 s" in text          # 120 steps: the last recorded is step 119
+    assert main(["run", str(path), "--out", str(tmp_path / "out2")]) == 0
+    text = capsys.readouterr().out
+    assert "--record-every" not in text and "final state (euler)" in text
+
+
+def test_plot_out_folder_and_unwritable_target(tmp_path, capsys):
+    out = tmp_path / "out"
+    assert main(["run", str(_short_run(tmp_path)), "--out", str(out)]) == 0
+    bag = out / "yaw_doublet_check_case_euler_bag"
+    folder = tmp_path / "plots"
+    capsys.readouterr()
+    assert main(["plot", str(bag), "--out", f"{folder}/"]) == 0          # was ./plots.png, "wrote plots"
+    png = folder / f"{bag.name}.png"
+    assert png.stat().st_size > 1000 and f"wrote {png}" in capsys.readouterr().out
+    assert main(["plot", str(bag), "--out", "/dev/full"]) == 2            # was "wrote /dev/full"
+    err = capsys.readouterr().err
+    assert "not written: /dev/full: No space left on device" in err and Path("/dev/full").is_char_device()
+    assert main(["plot", str(bag), "--out", str(tmp_path / "x.txt")]) == 2
+    assert "a PNG file (NAME.png) or a folder" in capsys.readouterr().err

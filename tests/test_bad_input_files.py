@@ -158,3 +158,28 @@ def test_weight_far_outside_the_mass_sets_refused_near_warned():
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         mass_properties(veh.mass_sets, veh.geometry, veh.earth.g0_fps2, weight_lbf=np.mean(weights), autowt=False)
+
+
+# ------------------------------------------------------------------ flying-qualities requirement tables
+REQ = (CONFIG / "qualities" / "mil_f_8785c_class_iii.yaml").read_text()
+
+
+@pytest.mark.parametrize("old, new, field, words", [
+    ("A: {1: [0.35, 1.30], 2: [0.25, 2.00]", "A: {1: [1.30, 0.35], 2: [0.25, 2.00]", "short_period_damping.A.1",
+     "band [1.3, 0.35] is reversed"),
+    ("A: {1: [0.35, 1.30], 2: [0.25, 2.00]", "A: {1: [.nan, 1.30], 2: [0.25, 2.00]", "short_period_damping.A.1[0]",
+     "must be a finite number or null"),
+    ("A: {1: [0.35, 1.30], 2: [0.25, 2.00]", "A: {1: ['0.35', 1.30], 2: [0.25, 2.00]",
+     "short_period_damping.A.1[0]", "got '0.35'"),
+    ("A: {1: [0.35, 1.30], 2: [0.25, 2.00]", "A: {1: [0.20, 1.30], 2: [0.25, 2.00]", "short_period_damping.A.1",
+     "is not inside Level 2's"),
+    ("  phi_beta_threshold_rps2: 20.0", "  phi_beta_threshold_rps2: 20.0\n  phi_beta_treshold: 1.0",
+     "dutch_roll.phi_beta_treshold", "unknown key"),
+])
+def test_requirement_table_refused(tmp_path, old, new, field, words):
+    from hsct_sim.analysis.qualities import load_requirements
+    assert old in REQ
+    path = _write(tmp_path, REQ.replace(old, new, 1), "req.yaml")
+    with pytest.raises(DataFileError) as info:
+        load_requirements(path)
+    assert info.value.field_name == field and words in str(info.value) and str(path) in str(info.value)

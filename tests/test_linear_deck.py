@@ -193,3 +193,24 @@ def test_deck_weight_is_the_sea_level_weight_of_the_mass_set(tmp_path, capsys):
     bad.write_text(text)
     assert main(["linear", str(bad), "--vehicle", "f15_linear", "--out", str(tmp_path)]) != 0
     assert "sea-level weight of 40000 lbf" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("old, new, words", [
+    ("6.080000E+02 4.280000E+01", "7.080000E+02 4.280000E+01", "record 2, S: the deck gives 708"),
+    ("2.8700003+04 1.651OOOE+O5", "3.8700003+04 1.651OOOE+O5", "record 3, IX: the deck gives 38700"),
+    ("-5~20000OE+020. 0.", "-5~20000OE+025. 0.", "record 3, IXY: the deck gives 5"),
+    ("I 0. 0. 0. CCALC WILL CALCULATE CG CORRECTIONS", "I 0.5 0. 0.2 CG CORRECTIONS BY LINEAR",
+     "record 4, DELX: the deck gives 0.5"),
+    ("\nAN\n", "\nAN 10.0 0.0 -2.0\n", "record 8, observation AN: PARAM [10.0, 0.0, -2.0] is given"),
+])
+def test_deck_values_the_vehicle_contradicts_are_refused(tmp_path, capsys, old, new, words):
+    """Issue 27: a deck with another S, Ix, Ixy, DELX or a sensor position on AN gave byte-identical .der files
+    while the listing printed the deck's values."""
+    text = DECK.read_text()
+    assert old in text
+    deck = tmp_path / "changed.deck"
+    deck.write_text(text.replace(old, new, 1))
+    assert main(["linear", str(deck), "--vehicle", "f15_linear", "--out", str(tmp_path)]) == 2
+    err = capsys.readouterr().err
+    assert str(deck) in err and words in err, err
+    assert not (tmp_path / "changed.der").exists()

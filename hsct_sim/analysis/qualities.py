@@ -34,7 +34,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..core import state as S
-from ..core.config_io import config_file, load_yaml
+from ..core.config_io import check_keys, config_file, load_yaml
+from ..core.tables import DataFileError
 from ..core.units import DEG_PER_RAD, FT_M, G0_MPS2
 from .modes import modes
 
@@ -142,7 +143,59 @@ def load_requirements(name_or_path=DEFAULT_REQUIREMENTS) -> dict:
                 "spiral", "roll_spiral", "pitch_bandwidth"):
         if key not in data:
             raise ValueError(f"{path}: requirement table lacks {key!r}")
+    check_requirements(data, str(path))
     return {**data, "_path": str(path)}
+
+
+# What each section of a requirement table holds: its keys (beyond the Categories A, B, C), the texts among them.
+_TEXT = {"reference", "sources", "unit", "figure", "omega_note"}
+_SECTIONS = {"short_period_cap": {"figure", "unit"}, "short_period_damping": {"figure", "unit"},
+             "phugoid": {"damping_ratio_min", "level3_time_to_double_min_s"},
+             "dutch_roll": {"class_iii_zeta_cap", "omega_note", "phi_beta_threshold_rps2", "zeta_omega_increase"},
+             "roll_mode": set(), "spiral": set(), "roll_spiral": set(), "pitch_bandwidth": {"levels"}}
+_TOP_KEYS = {"name", "description", "provenance", "aircraft_class", "levels", "categories"} | set(_SECTIONS)
+_CATEGORIES = ("A", "B", "C")
+
+
+def check_requirements(data: dict, src: str) -> None:
+    """Refuse a requirement table that would assess silently wrong: unknown keys, a bound that is text, NaN or
+    infinite, a band [min, max] with min above max, a Level's band not inside the next Level's."""
+    check_keys(data, _TOP_KEYS, src)
+    for section, extra in _SECTIONS.items():
+        table = data[section]
+        if not isinstance(table, dict):
+            raise DataFileError(src, section, "must be a mapping")
+        check_keys(table, extra | {"reference", "sources"} | set(_CATEGORIES), src, section)
+        for key, value in table.items():
+            if key not in _TEXT:
+                _check_bounds(value, src, f"{section}.{key}")
+        for c in _CATEGORIES:
+            rows = table.get(c)
+            pairs = {lv: v for lv, v in rows.items() if isinstance(v, list) and len(v) == 2} if isinstance(
+                rows, dict) else {}
+            for lv, (lo, hi) in pairs.items():
+                if lo is not None and hi is not None and lo > hi:
+                    raise DataFileError(src, f"{section}.{c}.{lv}", f"band [{lo}, {hi}] is reversed: give [min, max]")
+            for lv in (1, 2):
+                if lv in pairs and lv + 1 in pairs:
+                    (lo, hi), (lo2, hi2) = pairs[lv], pairs[lv + 1]
+                    if (lo2 is not None and (lo is None or lo < lo2)) or (hi2 is not None and (hi is None or hi > hi2)):
+                        raise DataFileError(src, f"{section}.{c}.{lv}", f"Level {lv} band [{lo}, {hi}] is not "
+                                            f"inside Level {lv + 1}'s [{lo2}, {hi2}]: a better Level is a narrower band")
+
+
+def _check_bounds(value, src: str, where: str) -> None:
+    """Every leaf a number (finite) or null (an open bound)."""
+    if value is None:
+        return
+    if isinstance(value, dict):
+        for k, v in value.items():
+            _check_bounds(v, src, f"{where}.{k}")
+    elif isinstance(value, list):
+        for i, v in enumerate(value):
+            _check_bounds(v, src, f"{where}[{i}]")
+    elif isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise DataFileError(src, where, f"must be a finite number or null (an open bound), got {value!r}")
 
 
 # ---- levels from the tables --------------------------------------------------------------------------------

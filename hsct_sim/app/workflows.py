@@ -2,8 +2,13 @@
 the operating point of a case or scenario."""
 from __future__ import annotations
 
+import contextlib
+import errno
+import fcntl
 import hashlib
 import json
+import os
+import shutil
 import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -46,7 +51,79 @@ def run_and_report(scenario_name: str, out_dir, methods=None, rerun: str | None 
     scenario = load_scenario(scenario_name)
     methods = methods or (scenario.method,)
     out = Path(out_dir)
+    if out.exists() and not out.is_dir():
+        raise ValueError(f"--out {out}: is a file, not a folder; give a folder (it is created if missing)")
     out.mkdir(parents=True, exist_ok=True)
+    with output_lock(out):
+        return _run_and_write(scenario, methods, out, rerun, progress, record_every)
+
+
+@contextlib.contextmanager
+def output_lock(out: Path):
+    """Hold ``out`` for this process: a second run writing the same names into it at once is refused (before,
+    both exited 0 listing the same files, every one of them the second run's)."""
+    lock = open(out / ".hsct-sim.lock", "a+")
+    try:
+        try:
+            fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            lock.seek(0)
+            raise ValueError(f"--out {out}: another hsct-sim run is writing there ({lock.read().strip() or 'a process'}"
+                             "); wait for it to finish or give another --out") from None
+        lock.seek(0)
+        lock.truncate()
+        lock.write(f"pid {os.getpid()}")
+        lock.flush()
+        yield
+    finally:
+        lock.close()
+
+
+class Outputs:
+    """Each output written under a temporary name and renamed when complete, so a full disk, ``ulimit -f`` or an
+    interruption never leaves a file cut mid-line under its real name; what failed is kept, not raised."""
+
+    def __init__(self):
+        self.written, self.failed = [], []
+
+    def write(self, path: Path, writer, suffix: str | None = None) -> bool:
+        """``writer(temporary path)``; then the rename. False (and the reason in ``failed``) if it failed.
+
+        A target that is no regular file or folder (``/dev/stdout``, a pipe) is never renamed over: the finished
+        temporary is copied into it, so a write error (``/dev/full``) is still seen.
+        """
+        special = path.exists() and not (path.is_file() or path.is_dir())
+        folder = Path(tempfile.mkdtemp(prefix=".hsct-sim-")) if special else None
+        suffix = path.suffix if suffix is None else suffix      # what a writer may take the format from
+        tmp = (folder or path.parent) / f".partial-{os.getpid()}.{path.stem}{suffix}"
+        try:
+            writer(tmp)
+            if special:
+                with open(path, "wb") as target:
+                    target.write(tmp.read_bytes())
+                shutil.rmtree(folder)
+                self.written.append(path)
+                return True
+            if tmp.is_dir() and path.is_dir() and not path.is_symlink():
+                shutil.rmtree(path)             # a bag folder of an earlier run of the same name
+            os.replace(tmp, path)
+        except (OSError, ValueError) as exc:
+            reason = f"{exc.strerror}" if isinstance(exc, OSError) and exc.strerror else str(exc)
+            if isinstance(exc, OSError) and exc.errno == errno.EFBIG:
+                reason = "file too large (beyond the file-size limit, ulimit -f)"
+            self.failed.append(f"{path}: {reason}")
+            if tmp.is_dir():
+                shutil.rmtree(tmp, ignore_errors=True)
+            else:
+                tmp.unlink(missing_ok=True)
+            if folder is not None:
+                shutil.rmtree(folder, ignore_errors=True)
+            return False
+        self.written.append(path)
+        return True
+
+
+def _run_and_write(scenario, methods, out, rerun, progress, record_every) -> RunReport:
     runs, stopped, interrupted = {}, None, False
     for m in methods:
         try:
@@ -56,31 +133,39 @@ def run_and_report(scenario_name: str, out_dir, methods=None, rerun: str | None 
             if len(exc.partial.time_s):
                 runs[m] = exc.partial
             break
-    written, notes = [], []
+    files, notes = Outputs(), []
+
+    def bag_writer(th, bag):
+        def write(tmp):
+            rec = record_time_history(th, scenario, tmp, extra_metadata={"run_report": run_report(th)}, commands=True,
+                                      clock=True, on_error=lambda text: None)
+            if not rec.ok:
+                raise ValueError(rec.error.replace(str(tmp), str(bag)))
+        return write
+
     for m, th in runs.items():
-        csv = out / f"{scenario.name}_{m}.csv"
-        th.to_csv(csv, si=scenario.vehicle.display_units == "SI", sensor_names=scenario.sensor_names)
-        report = out / f"{scenario.name}_{m}_report.json"
-        report.write_text(json.dumps(run_report(th), indent=1) + "\n")
-        written += [csv, report]
+        files.write(out / f"{scenario.name}_{m}.csv", lambda tmp, th=th: th.to_csv(
+            tmp, si=scenario.vehicle.display_units == "SI", sensor_names=scenario.sensor_names))
+        files.write(out / f"{scenario.name}_{m}_report.json",
+                    lambda tmp, th=th: tmp.write_text(json.dumps(run_report(th), indent=1) + "\n"))
         bag = out / f"{scenario.name}_{m}_bag"
-        rec = record_time_history(th, scenario, bag, extra_metadata={"run_report": run_report(th)}, commands=True,
-                                  clock=True, on_error=notes.append)
-        if rec.ok:
-            rrd = out / f"{scenario.name}_{m}.rrd"
-            log_to_rrd(bag, rrd)
-            written += [bag, rrd]
+        if files.write(bag, bag_writer(th, bag)):
+            files.write(out / f"{scenario.name}_{m}.rrd", lambda tmp, bag=bag: log_to_rrd(bag, tmp))
     if rerun and runs:
         log_to_rrd(out / f"{scenario.name}_{next(iter(runs))}_bag", spawn=rerun == "spawn",
                    connect=None if rerun == "spawn" else rerun)
     whole = {m: th for m, th in runs.items() if len(th.time_s) > 1}
     if whole:
-        png = out / f"{scenario.name}.png"
-        plot_responses(whole, png, scenario.description, **responses_for(scenario, whole))
-        written.append(png)
+        files.write(out / f"{scenario.name}.png",
+                    lambda tmp: plot_responses(whole, tmp, scenario.description, **responses_for(scenario, whole)))
+    elif runs:
+        notes.append(f"no plot: the run has {max(len(th.time_s) for th in runs.values())} recorded sample(s)")
     text = summary(scenario, runs) if runs else f"{scenario.name}: nothing computed"
-    text += "\n\nwrote:\n" + "\n".join(f"  {p}" for p in written)
+    text += "\n\nwrote:\n" + "\n".join(f"  {p}" for p in files.written)
+    text += "".join(f"\nnot written: {n}" for n in files.failed)
     text += "".join(f"\nlog not written: {n}" for n in notes)
+    if files.failed and stopped is None:
+        stopped = f"{len(files.failed)} output(s) not written: " + "; ".join(files.failed)
     return RunReport(text, stopped, interrupted)
 
 

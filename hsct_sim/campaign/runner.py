@@ -18,7 +18,9 @@ batch re-run elsewhere, and only the driver writes, so nothing is lost or duplic
 """
 from __future__ import annotations
 
+import ipaddress
 import os
+import socket
 import warnings
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
@@ -35,6 +37,9 @@ from .spec import CampaignSpec, changed_inputs, parse_campaign
 RAY_TASK_RETRIES = 5
 SPEC_NAME = "campaign.yaml"
 RESULTS_NAME = "results.parquet"
+
+
+RAY_CONNECT_TIMEOUT_S = 5.0
 
 
 class CampaignError(RuntimeError):
@@ -195,13 +200,34 @@ def start_local_ray(num_cpus: int | None = None):
                     configure_logging=False)
 
 
+def _check_ray_address(address: str) -> dict:
+    """A Ray cluster address checked before Ray dials anything: ``auto`` as is; HOST:PORT must answer on that
+    address (Ray would otherwise go on to its node address, the machine's outward one, and fail there with an
+    AuthenticationError traceback); on a loopback host this process joins as a loopback node too."""
+    if address == "auto":
+        return {}
+    host, sep, port = address.rpartition(":")
+    if not sep or not port.isdigit() or not 0 < int(port) < 65536:
+        raise CampaignError(f"--ray {address}: give auto, local or HOST:PORT of a running Ray cluster's GCS")
+    host = host.strip("[]") or "127.0.0.1"
+    try:
+        with socket.create_connection((host, int(port)), timeout=RAY_CONNECT_TIMEOUT_S):
+            pass
+    except OSError as exc:
+        raise CampaignError(f"--ray {address}: no Ray cluster answers there ({exc.strerror or exc}); start one "
+                            "(ray start --head) or use --ray local for a private cluster on loopback") from None
+    loopback = host == "localhost" or ipaddress.ip_address(socket.gethostbyname(host)).is_loopback
+    return {"_node_ip_address": "127.0.0.1"} if loopback else {}
+
+
 def _run_on_ray(todo, args, address, workers, finished):
     import ray
     if not ray.is_initialized():
         if address == "local":
             start_local_ray(workers)
         else:
-            ray.init(address=address, include_dashboard=False, log_to_driver=False)
+            extra = _check_ray_address(address)
+            ray.init(address=address, include_dashboard=False, log_to_driver=False, **extra)
     task = ray.remote(num_cpus=1, max_retries=RAY_TASK_RETRIES)(execute_batch)
     limit = workers or max(1, int(ray.cluster_resources().get("CPU", 1)))
     shared = [ray.put(a) for a in args]

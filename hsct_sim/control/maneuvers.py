@@ -1,6 +1,7 @@
 """Scripted control inputs: doublets, steps, pulses and ramps on any input, added to a base vector."""
 from __future__ import annotations
 
+import math
 import warnings
 from dataclasses import dataclass
 
@@ -108,6 +109,9 @@ def parse_maneuvers(items, input_names, src: str) -> list:
             raise DataFileError(src, f"{where}.amplitude", "give amplitude or amplitude_deg, not both")
         inputs = mv.get("inputs")
         inputs = (inputs,) if isinstance(inputs, str) else tuple(inputs or ())
+        if not inputs:
+            raise DataFileError(src, f"{where}.inputs", f"names no input ({mv.get('inputs')!r}): give the input(s) "
+                                f"it moves, of {tuple(input_names)}")
         for name in inputs:
             if name not in input_names:
                 raise DataFileError(src, f"{where}.inputs", f"unknown input {name!r}; inputs are {tuple(input_names)}")
@@ -118,6 +122,11 @@ def parse_maneuvers(items, input_names, src: str) -> list:
         except ValueError as exc:
             raise DataFileError(src, where, str(exc)) from None
     return out
+
+
+def _whole_steps(seconds: float, dt_s: float) -> bool:
+    steps = seconds / dt_s
+    return abs(steps - round(steps)) < 1e-6 * max(1.0, steps)
 
 
 def check_timing(maneuvers, dt_s: float, stop_s: float, src: str) -> None:
@@ -136,6 +145,12 @@ def check_timing(maneuvers, dt_s: float, stop_s: float, src: str) -> None:
         if m.kind in ("pulse", "doublet") and m.duration_s < dt_s:
             raise DataFileError(src, f"{where}.duration_s", f"{m.duration_s:g} s is shorter than the integration "
                                 f"step {dt_s:g} s: the {m.kind} would be skipped or cut; raise integration.rate_hz")
+        if m.kind in ("pulse", "doublet") and not _whole_steps(m.duration_s, dt_s):
+            steps = m.duration_s / dt_s
+            warnings.warn(f"{src}: field '{where}.duration_s': {m.duration_s:g} s is {steps:.3g} steps of "
+                          f"{dt_s:g} s, not a whole number: held inputs change at steps' starts, so its segments are "
+                          f"flown {math.ceil(steps - 1e-9)} or {math.floor(steps + 1e-9)} steps long (the doublet "
+                          "unbalanced); make it a multiple of the step", InputWarning, stacklevel=3)
         if m.start_s < 0:
             warnings.warn(f"{src}: field '{where}.start_s': the {m.kind} starts at t = {m.start_s:g} s, before the "
                           "run: it is flown from t = 0 on, part-way through", InputWarning, stacklevel=3)

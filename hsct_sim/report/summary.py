@@ -33,6 +33,13 @@ def burnout_index(th, aircraft: int = 0):
     return int(burning[0] + after[0]) if len(after) else None
 
 
+def recorded_every(th, dt_s: float) -> int:
+    """Steps between a history's recorded samples (``record_every`` of the run; 1 for every step)."""
+    if len(th.time_s) < 2:
+        return 1
+    return max(1, int(round((th.time_s[1] - th.time_s[0]) / dt_s)))
+
+
 def summary(scenario, runs: dict) -> str:
     """A screen of results of ``runs`` (label -> TimeHistory) of a scenario (SI for a vehicle shown in SI)."""
     mass = scenario.model.mass
@@ -62,7 +69,13 @@ def summary(scenario, runs: dict) -> str:
             lines.append(f"run stopped ({method}): {run.meta['stopped']}")
     th = next(iter(runs.values()))
     lines.append("")
-    lines.append(f"final state ({next(iter(runs))}): h {q(th['h'][-1, 0], 'ft')}, VT {q(th['vt_fps'][-1, 0], 'ft/s')}, "
+    every = recorded_every(th, scenario.dt_s)
+    if every > 1:
+        lines.append(f"note: every figure above is from the recorded samples, every {every}th step (--record-every "
+                     f"{every}): peaks between them are missed")
+    ended = len(th.time_s) and abs(th.time_s[-1] - scenario.duration_s) <= 0.5 * scenario.dt_s
+    label = "final state" if ended else f"last recorded state, t = {th.time_s[-1]:g} s"
+    lines.append(f"{label} ({next(iter(runs))}): h {q(th['h'][-1, 0], 'ft')}, VT {q(th['vt_fps'][-1, 0], 'ft/s')}, "
                  f"Mach {th['mach'][-1, 0]:.4f}, psi {np.degrees(th['psi'][-1, 0]):.3f} deg")
     return "\n".join(lines)
 

@@ -99,13 +99,16 @@ def main(args=None) -> int:
     shutdown.init_ros(None)
     node = ReplayNode(log, options, loop=args.loop)
     print(f"replaying {len(node.schedule)} messages of {args.log} at {options.rate:g}x", flush=True)
+    stopped = False
     try:
         time.sleep(0.5)                    # let discovery match subscribers before the first message
         node.run()
     except KeyboardInterrupt:
-        pass
+        stopped = True
     finally:
         print(f"published {node.published} messages", flush=True)
         node.destroy_node()
         rclpy.try_shutdown()
+    if stopped:
+        shutdown.exit_now(0)               # stopped by a signal: no interpreter teardown (Fast DDS's takes seconds)
     return 0

@@ -33,7 +33,7 @@ from ..core.atmosphere import atmosphere
 from ..core.initial_conditions import full_state, rigid_state
 from .deck import DeckCase, LinearDeck
 from .derivatives import DerivativeSet, controls_from_interface, extract
-from .observations import ObservedModel, is_observation, observations, xdot_gradient
+from .observations import ObservedModel, is_observation, lookup, observations, xdot_gradient
 
 #: LINEAR's internal state vector (TP-2835 "Program Overview"), its units and the preferred state each is.
 LINEAR_STATES = ("P", "Q", "R", "V", "ALPHA", "BETA", "PHI", "THETA", "PSI", "H", "X", "Y")
@@ -332,6 +332,45 @@ def run_case(model, deck: LinearDeck, number: int, case: DeckCase, interface) ->
     return CaseResult(number, case, result, sub, mats, linear_state_values(model, x), controls,
                       {k: float(v[0]) for k, v in ov.items()}, tp, ders, lm,
                       trim_conditions=trim_conditions(model, x, u))
+
+
+# Decks print five or six significant digits.
+_DECK_RTOL = 1e-4
+
+
+def check_deck_against(model, deck: LinearDeck) -> None:
+    """Refuse a deck whose records LINEAR would use but the vehicle contradicts (the run uses the vehicle's):
+    record 2's S, b, cbar; record 3's inertias (Ixy, Iyz: the core has none); record 4's CG-to-ARC offsets when
+    LINEAR makes the CG corrections; a sensor position on an observation that takes none (record 8)."""
+    g, mp = model.geometry, model.mass
+
+    def differs(given, have):
+        return abs(given - have) > _DECK_RTOL * max(abs(given), abs(have), 1e-9)
+
+    def refuse(record, name, given, have, what):
+        raise ValueError(f"{deck.source}: record {record}, {name}: the deck gives {given:g}, the vehicle "
+                         f"{model.vehicle.name!r} has {have:g} ({what}); the run would use the vehicle's: make the "
+                         "deck and the vehicle agree (another vehicle or mass set, or edit the deck)")
+
+    for name, given, have in (("S", deck.s_ft2, g.s_ft2), ("b", deck.b_ft, g.b_ft), ("cbar", deck.cbar_ft, g.cbar_ft)):
+        if differs(given, have):
+            refuse(2, name, given, have, "its geometry, ft or ft^2")
+    have = {"IX": mp.ixx_slugft2, "IY": mp.iyy_slugft2, "IZ": mp.izz_slugft2, "IXZ": mp.ixz_slugft2,
+            "IXY": 0.0, "IYZ": 0.0}
+    for name, given in deck.inertia_slugft2.items():
+        if differs(given, have[name]):
+            refuse(3, name, given, have[name], "its mass set, slug-ft^2")
+    if deck.cg_corrections_by_linear:
+        for name, given, have_ft in zip(("DELX", "DELY", "DELZ"), deck.arc_offset_ft, mp.r_arc_ft):
+            if abs(given - have_ft) > 1e-3:
+                refuse(4, name, given, have_ft, "its ARC relative to the CG, body axes, ft")
+    for o in deck.observations:
+        if o.params and any(o.params) and is_observation(o.name):
+            var = lookup(o.name)
+            if not var.needs_position and var.name != "RE":
+                raise ValueError(f"{deck.source}: record 8, observation {o.name}: PARAM {list(o.params)} is given, "
+                                 f"but {var.name} ({var.meaning}) takes no position and would ignore it; for a sensor "
+                                 "away from the CG use the point variable (e.g. ANI, AYI, AXI, HI)")
 
 
 def run_deck(model, deck: LinearDeck, interface) -> list:

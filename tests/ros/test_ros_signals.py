@@ -54,6 +54,15 @@ MODES = {   # (node, its parameters, what runs beside it, what it must have reac
     "recorder start-up": ("recorder", {"scenario": "", "out_dir": "OUT"}, None, None),
     "recorder recording": ("recorder", {"scenario": "", "out_dir": "OUT"}, "dynamics", "recorder"),
 }
+# Started as `ros2 run` starts them: the console script (the ament executable is the same file), signals not
+# blocked.  Issue 27: their imports ran before the handlers, so a signal in the first second was a traceback
+# (SIGINT, rc -2) or rc -15.  Python's own start comes before any of our code runs: its init (then it catches
+# SIGINT, ~0.04 s) and site (.pth files, to ~0.15 s on a quiet machine, 0.3 s and more under load; then
+# hsct_sim.ros takes both signals).
+SITE_S = 0.5
+SCRIPT_MODES = {"dynamics ros2-run start-up": ("dynamics", MODES["dynamics start-up"][1]),
+                "controller ros2-run start-up": ("controller", MODES["controller start-up"][1]),
+                "recorder ros2-run start-up": ("recorder", MODES["recorder start-up"][1])}
 
 
 class Zygote:
@@ -119,13 +128,31 @@ def _params(node, params, tmp, tag) -> Path:
     return path
 
 
-def _exec(node: str, params: dict, tmp: Path, domain: int, tag: str):
-    """The node as hsct-sim launch starts it: a new interpreter, stop signals blocked until it takes them."""
+def _exec(node: str, params: dict, tmp: Path, domain: int, tag: str, script: bool = False):
+    """The node as hsct-sim launch starts it: a new interpreter, stop signals blocked until it takes them;
+    ``script``: as ros2 run starts it, its console script with the signals as they are."""
     log = tmp / f"{tag}_{node}.log"
-    cmd = [sys.executable, "-m", f"hsct_sim.ros.{node}_node", "--ros-args", "--params-file",
-           str(_params(node, params, tmp, tag))]
-    return subprocess.Popen(cmd, env=ros_environment(domain_id=domain), stdout=log.open("w"),
-                            stderr=subprocess.STDOUT, text=True, preexec_fn=block_stop_signals), log
+    start = [str(Path(sys.executable).with_name(f"{node}_node"))] if script else [
+        sys.executable, "-m", f"hsct_sim.ros.{node}_node"]
+    cmd = start + ["--ros-args", "--params-file", str(_params(node, params, tmp, tag))]
+    env = dict(ros_environment(domain_id=domain), PYTHONPATH=str(Path(__file__).resolve().parents[2]))
+    return subprocess.Popen(cmd, env=env, stdout=log.open("w"), stderr=subprocess.STDOUT, text=True,
+                            preexec_fn=None if script else block_stop_signals), log
+
+
+def _wait_caught(pid: int, sig, timeout: float = 30.0):
+    """Until process ``pid`` catches ``sig`` (its SigCgt mask in /proc)."""
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        try:
+            status = Path(f"/proc/{pid}/status").read_text()
+        except OSError:
+            return                                            # gone: the trial sees its status
+        caught = int(next(ln for ln in status.splitlines() if ln.startswith("SigCgt:")).split()[1], 16)
+        if caught >> (int(sig) - 1) & 1:
+            return
+        time.sleep(0.005)
+    raise AssertionError(f"process {pid} did not catch {sig.name} within {timeout} s")
 
 
 def _wait_line(log: Path, text: str, timeout: float = 60.0):
@@ -146,7 +173,8 @@ def _stop(proc):
 
 
 def _trial(mode: str, i: int, tmp: Path, domains: queue.Queue, rng: random.Random, zygote: Zygote):
-    node, params, beside, ready = MODES[mode]
+    script = mode in SCRIPT_MODES
+    node, params, beside, ready = (*SCRIPT_MODES[mode], None, None) if script else MODES[mode]
     sig = (signal.SIGINT, signal.SIGTERM)[i % 2]
     tag = f"{mode.replace(' ', '_')}_{i}"
     out = tmp / tag
@@ -158,8 +186,10 @@ def _trial(mode: str, i: int, tmp: Path, domains: queue.Queue, rng: random.Rando
             others.append(zygote.fork(domain, tmp / f"{tag}_dynamics.log", "dynamics",
                                       _params("dynamics", dict(DYNAMICS, real_time_factor=4.0), tmp, tag + "_beside")))
         if ready is None:       # anywhere in the start-up: from the first instruction to about when it is up
-            proc, log = _exec(node, params, tmp, domain, tag)
-            time.sleep(rng.uniform(0.0, 1.5))
+            proc, log = _exec(node, params, tmp, domain, tag, script)
+            if script:
+                _wait_caught(proc.pid, signal.SIGINT)        # Python's init (its default SIGINT handler) is done
+            time.sleep(rng.uniform(SITE_S if script else 0.0, 1.5))
         else:
             log = tmp / f"{tag}_{node}.log"
             proc = zygote.fork(domain, log, node, _params(node, params, tmp, tag))
@@ -196,7 +226,7 @@ def test_every_node_stops_cleanly_on_signals_at_random_moments(tmp_path):
     for d in DOMAINS:
         domains.put(d)
     wanted = os.environ.get("HSCT_SIGNAL_MODES", "")       # e.g. "controller start-up": the modes it names only
-    modes = [m for m in MODES if wanted in m]
+    modes = [m for m in list(MODES) + list(SCRIPT_MODES) if wanted in m]
     jobs = [(mode, i, random.Random(rng.random())) for i in range(TRIALS) for mode in modes]
     t0 = time.monotonic()
     zygote = Zygote()
@@ -213,3 +243,77 @@ def test_every_node_stops_cleanly_on_signals_at_random_moments(tmp_path):
         print(f"  {mode:24s} {took[len(took) // 2]:.2f} / {took[-1]:.2f}")
     assert not bad, (f"{len(bad)} of {len(results)} trials failed: " + "; ".join(str(b[:5]) for b in bad)
                      + "\n\n" + "\n\n".join(b[5] for b in bad[:3]))
+
+
+def _children_on(domain: int) -> list:
+    """Processes whose environment names ROS domain ``domain`` (a launch's nodes, wherever they were re-parented)."""
+    found = []
+    for proc in Path("/proc").iterdir():
+        if proc.name.isdigit():
+            try:
+                env = (proc / "environ").read_bytes().split(b"\0")
+            except OSError:
+                continue
+            if f"ROS_DOMAIN_ID={domain}".encode() in env:
+                found.append(int(proc.name))
+    return found
+
+
+def _ignore_sigint():
+    signal.signal(signal.SIGINT, signal.SIG_IGN)        # what a script's `&` leaves a background job
+
+
+def _hsct_sim(args, domain, log: Path):
+    env = dict(ros_environment(domain_id=domain), PYTHONPATH=str(Path(__file__).resolve().parents[2]))
+    return subprocess.Popen([str(Path(sys.executable).with_name("hsct-sim"))] + args, env=env, stdout=log.open("w"),
+                            stderr=subprocess.STDOUT, text=True, preexec_fn=_ignore_sigint)
+
+
+@pytest.mark.parametrize("sig, after_s", [(signal.SIGINT, 0.5), (signal.SIGTERM, 1.3), (signal.SIGINT, 1.6),
+                                          (signal.SIGTERM, 4.0)])
+def test_launch_in_the_background_stops_and_leaves_no_node(tmp_path, sig, after_s):
+    """Issue 25/27: `hsct-sim launch ... &` ignored SIGINT (inherited SIG_IGN, ran 10 minutes); a SIGINT at 1.5 s
+    left its recorder running as an orphan in 1 of ~7.  Exit status 130 on either signal (README "Bad input")."""
+    domain = DOMAINS[-1]
+    log = tmp_path / "launch.log"
+    proc = _hsct_sim(["launch", "yaw_doublet", "--out", str(tmp_path / "out")], domain, log)
+    time.sleep(after_s)
+    proc.send_signal(sig)
+    try:
+        rc = proc.wait(60)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    left = _children_on(domain)
+    for pid in left:
+        os.kill(pid, signal.SIGKILL)
+    assert rc == 130, log.read_text()[-3000:]
+    assert not left, log.read_text()[-3000:]
+
+
+def test_replay_in_the_background_stops_with_status_0(tmp_path):
+    """Issue 25: `hsct-sim replay --loop` as a background job exited 1 with "RCLError: Failed to publish:
+    publisher's context is invalid" on SIGTERM and SIGINT."""
+    from hsct_sim.recording import record_time_history
+    from hsct_sim.sim.scenario import load_scenario, run_scenario
+    scenario = load_scenario("yaw_doublet")
+    scenario.duration_s = 2.0
+    bag = tmp_path / "run_bag"
+    record_time_history(run_scenario(scenario), scenario, bag)
+    domain = DOMAINS[-2]
+    for sig in (signal.SIGINT, signal.SIGTERM, signal.SIGINT):
+        log = tmp_path / f"replay_{sig.name}.log"
+        proc = _hsct_sim(["replay", str(bag), "--loop", "--rate", "4"], domain, log)
+        _wait_line(log, "replaying", 60)
+        time.sleep(random.uniform(0.0, 1.0))
+        proc.send_signal(sig)
+        t0 = time.monotonic()
+        try:
+            rc = proc.wait(10)
+        finally:
+            if proc.poll() is None:
+                proc.kill()
+        took = time.monotonic() - t0
+        text = log.read_text()
+        assert rc == 0 and took < EXIT_WITHIN_S, (rc, took, text[-2000:])
+        assert "Traceback" not in text and "RCLError" not in text and "published" in text

@@ -17,7 +17,7 @@ def run(args) -> int:
     from pathlib import Path
 
     from ...core.config_io import config_dir
-    from ...tp2835.case import run_deck
+    from ...tp2835.case import check_deck_against, run_deck
     from ...tp2835.deck import read_deck
     from ...tp2835.derivatives import write_derivative_file
     from ...tp2835.files import analysis_file, printer_listing, write_json
@@ -37,6 +37,7 @@ def run(args) -> int:
         raise ValueError(f"{args.deck}: record 2 gives a sea-level weight of {deck.weight_lbf:g} lbf, but mass set "
                          f"{mass_set!r} of vehicle {vehicle.name!r} weighs {model.mass.weight_lbf:g} lbf; "
                          "choose the matching --mass-set")
+    check_deck_against(model, deck)
     interface = interface_for(vehicle.name, model.input_names, model.input_units, config_dir())
     results = run_deck(model, deck, interface)
     listing = printer_listing(deck, results, vehicle.name)

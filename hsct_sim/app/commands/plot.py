@@ -52,12 +52,22 @@ def run(args) -> int:
         signals += [(n, label, 1.0) for n, label in (("thrust1_lbf", "thrust engine 1 [lbf]"),) if n in h]
         inputs = tuple(n for n in ("DRUD1",) if n in h)
     src = Path(args.log)
-    out = Path(args.out) if args.out else (src.with_suffix(".png") if src.suffix == ".mcap" else
-                                           src.parent / f"{src.name}.png")
+    default = src.with_suffix(".png") if src.suffix == ".mcap" else src.parent / f"{src.name}.png"
+    out = Path(args.out) if args.out else default
+    if args.out and (out.is_dir() or args.out.endswith("/")):
+        out = out / default.name                   # a folder: the PNG in it, under the log's name
+    elif out.suffix.lower() != ".png" and (out.is_file() or not out.exists()):
+        raise ValueError(f"--out {args.out}: a PNG file (NAME.png) or a folder to write it in")
     title = log.metadata.get(METADATA_NAME, {}).get("scenario_name", src.name)
     if log.stopped_at:
         title += " (incomplete log)"
-    plot_responses({"log": _Histories(h)}, out, title, signals=signals, inputs=inputs)
+    from ..workflows import Outputs
+    out.parent.mkdir(parents=True, exist_ok=True)
+    files = Outputs()
+    if not files.write(out, lambda tmp: plot_responses({"log": _Histories(h)}, tmp, title, signals=signals,
+                                                       inputs=inputs), suffix=".png"):
+        print(f"hsct-sim plot: error: not written: {files.failed[0]}", file=sys.stderr)
+        return 2
     print(f"wrote {out}")
     if log.stopped_at:
         print(f"warning: {log.stopped_at}", file=sys.stderr)
