@@ -233,3 +233,56 @@ def test_plot_out_folder_and_unwritable_target(tmp_path, capsys):
     assert "not written: /dev/full: No space left on device" in err and Path("/dev/full").is_char_device()
     assert main(["plot", str(bag), "--out", str(tmp_path / "x.txt")]) == 2
     assert "a PNG file (NAME.png) or a folder" in capsys.readouterr().err
+
+
+def test_viewer_and_server_addresses_checked_before_the_run(tmp_path, capsys):
+    import socket
+    with socket.socket() as taken:
+        taken.bind(("127.0.0.1", 0))
+        taken.listen()
+        port = taken.getsockname()[1]
+        free = socket.socket()
+        free.bind(("127.0.0.1", 0))
+        unused = free.getsockname()[1]
+        free.close()
+        out = tmp_path / "out"
+        start = time.monotonic()
+        assert main(["run", str(_short_run(tmp_path)), "--out", str(out), "--rerun",
+                     f"rerun+http://127.0.0.1:{unused}/proxy"]) == 2          # was a hang with no output
+        assert time.monotonic() - start < 10
+        assert f"no Rerun viewer at rerun+http://127.0.0.1:{unused}/proxy" in capsys.readouterr().err
+        for extra, words in ((["--foxglove", "70000"], "--foxglove 70000: a port is 1 to 65535"),
+                             (["--foxglove", str(port)], f"--foxglove {port} on 127.0.0.1: cannot listen there"),
+                             (["--foxglove", "8765", "--foxglove-host", "no.such.host.invalid"], "cannot be resolved")):
+            assert main(["run", str(_short_run(tmp_path)), "--out", str(out)] + extra) == 2
+            assert words in capsys.readouterr().err
+        assert not out.exists()                        # refused before anything was flown or written
+
+
+def test_malformed_launch_file_is_named(tmp_path, capsys):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("/hsct/dynamics:\n  ros__parameters: {scenario: yaw_doublet\n")
+    assert main(["launch", str(bad)]) == 2
+    out = capsys.readouterr().out
+    assert f"{bad}: not a readable ROS 2 parameter file" in out and "line" in out and "Traceback" not in out
+
+
+def test_results_from_a_bag_the_recorder_never_closed(tmp_path):
+    """Issue 27: after a recorder SIGKILL the launcher said "nothing recorded" although the bag held 6.8 s of
+    readable flight: the results come from what the cut bag holds, saying so."""
+    from hsct_sim.recording import record_time_history
+    from hsct_sim.ros.run_results import bag_dir, write_results
+    from hsct_sim.sim.scenario import run_scenario
+    sc = load_scenario("yaw_doublet")
+    sc.duration_s = 4.0
+    bag = bag_dir(tmp_path, "yaw_doublet")
+    assert record_time_history(run_scenario(sc), sc, bag, clock=True).ok
+    (bag / "metadata.yaml").unlink()                 # killed: never closed
+    mcap = next(bag.glob("*.mcap"))
+    mcap.write_bytes(mcap.read_bytes()[: mcap.stat().st_size * 2 // 3])
+    text = write_results({"out_dir": str(tmp_path), "scenario": "yaw_doublet"})
+    assert "the recorder did not close" in text and "what the cut bag holds" in text, text
+    steps = int(text.split(" steps")[0])
+    assert 10 < steps < 161
+    csv = tmp_path / "yaw_doublet_ros.csv"
+    assert len(csv.read_text().splitlines()) == steps + 1

@@ -268,8 +268,32 @@ def open_stream(rrd_path=None, spawn: bool = False, connect: str | None = None, 
     elif spawn:
         rec.spawn(default_blueprint=bp)
     else:
+        check_viewer(connect)
         rec.connect_grpc(connect, default_blueprint=bp)
     return rec
+
+
+VIEWER_CONNECT_TIMEOUT_S = 3.0
+
+
+def check_viewer(url: str | None) -> None:
+    """Refuse a viewer URL nothing listens at: Rerun's own client waits for it without end and without a word."""
+    import socket
+    from urllib.parse import urlsplit
+    url = url or "rerun+http://127.0.0.1:9876/proxy"
+    try:
+        parts = urlsplit(url)
+        host, port = parts.hostname, parts.port or 9876
+    except ValueError as exc:
+        raise ValueError(f"viewer URL {url!r}: {exc}; give e.g. rerun+http://127.0.0.1:9876/proxy") from None
+    if not host or not parts.scheme:
+        raise ValueError(f"viewer URL {url!r}: give e.g. rerun+http://127.0.0.1:9876/proxy")
+    try:
+        with socket.create_connection((host, port), timeout=VIEWER_CONNECT_TIMEOUT_S):
+            pass
+    except OSError as exc:
+        raise ValueError(f"no Rerun viewer at {url} ({exc.strerror or exc} after at most "
+                         f"{VIEWER_CONNECT_TIMEOUT_S:g} s): start one (rerun) or write a .rrd instead") from None
 
 
 def log_to_rrd(log_path, rrd_path=None, spawn: bool = False, connect: str | None = None):

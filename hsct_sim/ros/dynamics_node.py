@@ -87,6 +87,7 @@ LATCHED_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1, reliability=R
                          durability=DurabilityPolicy.TRANSIENT_LOCAL)
 MAX_STEPS_PER_CALL = 100_000
 LAG_RESYNC_S = 0.25             # real time: a step later than this re-anchors the pacing (no catch-up burst)
+BEHIND_WARN_S = 10.0            # wall s between "behind real time" warnings
 
 
 class _Group:
@@ -172,6 +173,7 @@ class DynamicsNode(ConfiguredNode):
         self._post_pending = False
         self._waiting_logged = False
         self._rtf_window = collections.deque(maxlen=400)
+        self._behind_warned = -BEHIND_WARN_S
         self._measured_rtf = 0.0
         self._resync = True
         self.epoch = 0
@@ -329,6 +331,20 @@ class DynamicsNode(ConfiguredNode):
                     time.sleep(delay)
                 elif delay < -LAG_RESYNC_S:
                     self._resync = True
+                    self._warn_behind(now, rtf)
+
+    def _warn_behind(self, now: float, rtf: float) -> None:
+        """Say, at most every BEHIND_WARN_S, that the steps cannot keep the asked real-time factor (a rate_hz the
+        machine cannot step in real time ran at 0.043x without a word)."""
+        w = self._rtf_window
+        if len(w) < 2 or w[-1][0] - w[0][0] < 0.05 or now - self._behind_warned < BEHIND_WARN_S:
+            return
+        achieved = (w[-1][1] - w[0][1]) / (w[-1][0] - w[0][0])
+        if achieved < 0.9 * rtf:
+            self._behind_warned = now
+            self.get_logger().warning(
+                f"behind real time: {achieved:.3g}x achieved of the {rtf:g}x asked, at {1 / self.engine.dt_s:g} Hz; "
+                "lower rate_hz or real_time_factor (0: free-run)")
 
     def _publish_and_wait(self) -> bool:
         """Publish step k's outputs once; in lockstep wait for its commands. False: go round the loop again.

@@ -31,7 +31,8 @@ from pathlib import Path
 
 import yaml
 
-from ..core.config_io import config_dir
+from ..core.config_io import config_dir, parse_yaml
+from ..core.tables import DataFileError
 from .environment import ros_environment
 from .shutdown import STOP_SIGNALS, block_stop_signals
 
@@ -78,7 +79,10 @@ def resolve(name_or_path: str, record: bool = False) -> Path:
 
 def node_sections(path: Path) -> dict:
     """{node: parameters} of a ROS 2 parameter file, for the nodes this launcher knows."""
-    data = yaml.safe_load(path.read_text()) or {}
+    try:
+        data = parse_yaml(path.read_text(encoding="utf-8"), str(path)) or {}
+    except (OSError, UnicodeDecodeError, DataFileError) as exc:
+        raise LaunchError(f"{path}: not a readable ROS 2 parameter file: {exc}") from None
     if not isinstance(data, dict):
         raise LaunchError(f"{path}: not a ROS 2 parameter file (top level must map node names)")
     out = {}

@@ -56,11 +56,17 @@ def time_history_of(h: dict, info):
 
 
 def _recorded_run(bag: Path):
-    """The last run in the bag (after the last reset, paused repeats left out) as a TimeHistory, or None."""
+    """The last run in the bag (after the last reset, paused repeats left out) as a TimeHistory, or None.
+
+    A bag the recorder never closed (killed: no metadata.yaml, the MCAP cut) gives what it holds readable.
+    """
     from ..recording import read_log, time_histories
-    if not (bag / "metadata.yaml").exists():
+    if not bag.is_dir() or not any(bag.glob("*.mcap")):
         return None
-    log = read_log(bag)
+    try:
+        log = read_log(bag)
+    except (OSError, ValueError):
+        return None
     infos = [m for topic in log.topics_of_type("/VehicleInfo")[:1] for _, m in log.decoded(topic)]
     if not infos:
         return None
@@ -83,6 +89,9 @@ def write_results(recorder_params: dict) -> str:
         return f"nothing recorded in {bag}"
     name = stem(scenario)
     lines = [f"{len(th.time_s)} steps, t = {th.time_s[0]:g} .. {th.time_s[-1]:g} s"]
+    if not (bag / "metadata.yaml").exists():
+        lines.append(f"note: the recorder did not close {bag} (killed?): these results are what the cut bag holds, "
+                     f"up to t = {th.time_s[-1]:g} s")
     written = [bag] if keep_bag else []
     written.append(_rerun_recording(bag, out_dir / f"{name}_ros.rrd", lines))
     sc = None

@@ -48,3 +48,13 @@ def test_second_dynamics_node_of_the_same_name_refuses(nodes, client):
     assert first.poll() is None, nodes.log(first)           # the one that was there keeps running
     with pytest.raises(subprocess.TimeoutExpired):
         first.wait(timeout=0.1)
+
+
+def test_a_rate_the_machine_cannot_step_in_real_time_is_warned(nodes):
+    """Issue 27: `rate_hz:=100000` ran at 0.043x real time with no log line."""
+    proc = nodes.start("dynamics", dict(DYNAMICS, rate_hz=100000.0))
+    end = time.monotonic() + 60
+    while "behind real time" not in nodes.log(proc) and time.monotonic() < end and proc.poll() is None:
+        time.sleep(0.2)
+    log = nodes.log(proc)
+    assert "behind real time:" in log and "of the 1x asked, at 100000 Hz" in log, log

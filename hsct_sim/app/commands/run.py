@@ -47,6 +47,24 @@ class ProgressBar:
         self.stream.flush()
 
 
+def check_listen_address(host: str, port: int, option: str) -> None:
+    """A server's host and port, checked before a run whose results it would serve: in range, resolvable, free."""
+    import socket
+    if not 0 < port < 65536:
+        raise ValueError(f"{option} {port}: a port is 1 to 65535")
+    try:
+        infos = socket.getaddrinfo(host, port, type=socket.SOCK_STREAM)
+    except socket.gaierror as exc:
+        raise ValueError(f"{option}-host {host!r}: cannot be resolved ({exc.strerror})") from None
+    family, kind, proto, _, address = infos[0]
+    with socket.socket(family, kind, proto) as probe:
+        try:
+            probe.bind(address)
+        except OSError as exc:
+            raise ValueError(f"{option} {port} on {host}: cannot listen there ({exc.strerror}); give another "
+                             "port") from None
+
+
 def run(args) -> int:
     if args.index is not None and args.from_campaign is None:
         raise ValueError(f"--index {args.index} picks a run of a campaign: give --from-campaign RESULT too")
@@ -55,6 +73,11 @@ def run(args) -> int:
         print(rerun_text(args.from_campaign, args.index, args.out))
         return 0
     from ..workflows import run_and_report
+    if args.rerun and args.rerun != "spawn":
+        from ...recording.rerun_export import check_viewer
+        check_viewer(args.rerun)                 # before the run: its files would be written, then a hang
+    if args.foxglove is not None:
+        check_listen_address(args.foxglove_host, args.foxglove, "--foxglove")
     show = args.progress or sys.stderr.isatty()
     if args.record_every < 1:
         raise ValueError(f"--record-every must be at least 1, got {args.record_every}")
