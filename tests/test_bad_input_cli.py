@@ -286,3 +286,11 @@ def test_results_from_a_bag_the_recorder_never_closed(tmp_path):
     assert 10 < steps < 161
     csv = tmp_path / "yaw_doublet_ros.csv"
     assert len(csv.read_text().splitlines()) == steps + 1
+
+
+@pytest.mark.parametrize("machs, words", [("nan,0.9", "got nan"), ("-0.5", "got -0.5")])
+def test_envelope_machs_must_be_machs(capsys, machs, words):
+    """Issue 27: `qualities --envelope` with a NaN or negative Mach exited 0 with "x: no trim"."""
+    assert main(["qualities", "--envelope", "--machs", machs, "--altitudes", "30000"]) == 2
+    err = capsys.readouterr().err
+    assert "--machs" in err and "finite number above 0" in err and words in err

@@ -1,6 +1,8 @@
 """hsct-sim qualities: bare-airframe flying qualities (MIL-F-8785C Class III Levels) at a case, a scenario, the envelope."""
 from __future__ import annotations
 
+import math
+
 HELP = ("flying qualities of the bare airframe: short period, CAP, phugoid, Dutch roll, roll, spiral, pitch bandwidth "
         "and their MIL-F-8785C Class III Levels at a trimmed case, a scenario point, or over the envelope")
 
@@ -24,15 +26,20 @@ def add_arguments(parser) -> None:
                         "--envelope the Level maps) as PNGs to DIR")
 
 
-def _numbers(text, what):
+def _numbers(text, what, low: float = 0.0):
+    """Comma-separated finite numbers above ``low`` (a Mach number, an altitude: NaN or below was 'x: no trim')."""
     try:
-        return [float(s) for s in text.split(",") if s.strip()]
+        values = [float(s) for s in text.split(",") if s.strip()]
     except ValueError:
         raise ValueError(f"{what} must be comma-separated numbers, got {text!r}") from None
+    bad = [v for v in values if not (math.isfinite(v) and v > low)]
+    if bad or not values:
+        raise ValueError(f"{what} {text!r}: every value must be a finite number above {low:g}" +
+                         (f", got {bad[0]!r}" if bad else ""))
+    return values
 
 
 def _fmt(v):
-    import math
     if v is None or (isinstance(v, float) and math.isnan(v)):
         return "not identifiable"
     return f"{v:.4g}"
@@ -85,7 +92,8 @@ def run(args) -> int:
         print(point_table(p.where, points[-1][1]))
     rows = []
     if args.envelope:
-        trims = level_flight_trims(_numbers(args.machs, "--machs"), _numbers(args.altitudes, "--altitudes"), args.mass_set)
+        trims = level_flight_trims(_numbers(args.machs, "--machs"), _numbers(args.altitudes, "--altitudes", -1e4),
+                                   args.mass_set)
         rows = envelope_qualities(trims, cats, req)
         print(envelope_table(rows, cats))
     if args.json:
