@@ -126,3 +126,29 @@ def test_ray_address_checked_before_ray_dials(tmp_path, address, words):
     with pytest.raises(CampaignError, match=words):
         run_campaign(load_campaign(spec_path), tmp_path / "out", ray_address=address, workers=1)
     assert not ray.is_initialized()                 # refused before Ray dialled anything
+
+
+def _dies_on_run_2(raw, source, base_dir, indices):
+    import os
+    import signal
+
+    from hsct_sim.campaign import runner
+    if 2 in indices:
+        os.kill(os.getpid(), signal.SIGKILL)
+    return runner.__dict__["_real_execute_batch"](raw, source, base_dir, indices)
+
+
+def test_killed_worker_says_resume_completes(tmp_path, monkeypatch):
+    """Issue 27: a SIGKILLed local worker was a BrokenProcessPool traceback (and --resume then completed)."""
+    import pyarrow.parquet as pq
+
+    from hsct_sim.campaign import runner
+    spec_path, _ = _tiny_campaign(tmp_path)
+    monkeypatch.setattr(runner, "_real_execute_batch", runner.execute_batch, raising=False)
+    monkeypatch.setattr(runner, "execute_batch", _dies_on_run_2)     # the pool's workers are forked: they see it
+    folder = tmp_path / "out" / "tiny"
+    with pytest.raises(CampaignError, match="a worker process died .* while running batch 2.*--resume runs the rest"):
+        run_campaign(load_campaign(spec_path), folder, workers=2)
+    monkeypatch.setattr(runner, "execute_batch", runner._real_execute_batch)
+    result = run_campaign(load_campaign(spec_path), folder, workers=1, resume=True)
+    assert pq.read_table(result)["index"].to_pylist() == [0, 1, 2, 3]
