@@ -294,3 +294,25 @@ def test_envelope_machs_must_be_machs(capsys, machs, words):
     assert main(["qualities", "--envelope", "--machs", machs, "--altitudes", "30000"]) == 2
     err = capsys.readouterr().err
     assert "--machs" in err and "finite number above 0" in err and words in err
+
+
+def test_file_size_limit_leaves_no_cut_file_and_says_what_was_written(tmp_path):
+    """Issue 27: `ulimit -f` left a CSV cut mid-line and a bag cut at 1.5 s of 20, the "log not written" note lost
+    in a PNG traceback, and 1 run in 6 hung after Rerun's "File too large"."""
+    import resource
+
+    def limit():
+        resource.setrlimit(resource.RLIMIT_FSIZE, (200_000, 200_000))
+    out = tmp_path / "out"
+    proc = _hsct_sim(["run", str(_scenario(tmp_path, "duration_s: 20.0", "duration_s: 20.0", "full.yaml")),
+                      "--out", str(out)], tmp_path, preexec=limit)
+    stdout, stderr = proc.communicate(timeout=120)
+    assert proc.returncode == 1, stderr
+    assert "Traceback" not in stderr
+    assert "not written: " in stdout and "file too large (beyond the file-size limit, ulimit -f)" in stdout
+    assert "_bag: writing the log failed" in stdout and ".partial" not in stdout
+    for line in stdout.split("wrote:\n")[1].splitlines():
+        if line.startswith("  "):
+            assert Path(line.strip()).exists()
+    assert not (out / "yaw_doublet_check_case_euler.csv").exists()     # not there cut: not there at all
+    assert not list(out.glob(".partial*"))

@@ -140,7 +140,8 @@ def _run_and_write(scenario, methods, out, rerun, progress, record_every) -> Run
             rec = record_time_history(th, scenario, tmp, extra_metadata={"run_report": run_report(th)}, commands=True,
                                       clock=True, on_error=lambda text: None)
             if not rec.ok:
-                raise ValueError(rec.error.replace(str(tmp), str(bag)))
+                raise ValueError(rec.error.replace(str(tmp), str(bag)).replace(tmp.name, bag.name)
+                                 .removesuffix("; simulation continues without logging"))
         return write
 
     for m, th in runs.items():
