@@ -316,3 +316,13 @@ def test_file_size_limit_leaves_no_cut_file_and_says_what_was_written(tmp_path):
             assert Path(line.strip()).exists()
     assert not (out / "yaw_doublet_check_case_euler.csv").exists()     # not there cut: not there at all
     assert not list(out.glob(".partial*"))
+
+
+def test_dynamics_node_reads_its_scenario_strictly(tmp_path):
+    """The dynamics node re-read its scenario with PyYAML's YAML 1.1 when a parameter overrode a field: h_ft 020000
+    would have flown from 8,192 ft there too."""
+    from hsct_sim.ros.config import DynamicsConfig
+    path = _scenario(tmp_path, "h_ft: 20000.0", "h_ft: 020000", "octal.yaml")
+    cfg = DynamicsConfig.from_params({"scenario": str(path), "turbulence": True})
+    with pytest.raises(DataFileError, match="'020000' has a leading zero"):
+        cfg.load_scenario()

@@ -28,10 +28,11 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
-import yaml
 
+from ..core.config_io import parse_yaml
 from ..core.units import DEG_PER_RAD
 from .maneuvers import InputSchedule, parse_maneuvers
 from .pitch_program import PitchProgram, clamp
@@ -84,8 +85,8 @@ class Loops:
 
 
 def _read(path):
-    with open(path) as f:
-        return yaml.safe_load(f) or {}
+    # The one strict reading of data files (YAML 1.2 numbers, duplicate keys refused).
+    return parse_yaml(Path(path).read_text(encoding="utf-8"), str(path)) or {}
 
 
 def load_pitch_program(path, input_names) -> PitchProgram | None:

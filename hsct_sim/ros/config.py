@@ -19,7 +19,7 @@ from pathlib import Path
 
 import yaml
 
-from ..core.config_io import config_dir
+from ..core.config_io import config_dir, load_yaml
 from ..sim.scenario import Scenario, load_scenario
 
 TOPICS = ("clock", "state", "accelerometers", "engines", "imu", "odometry", "tf", "applied", "mass")
@@ -203,7 +203,7 @@ class DynamicsConfig:
             path = config_dir() / "scenarios" / f"{self.scenario}.yaml"
         if not path.exists():
             raise ConfigError(f"scenario {self.scenario!r} not found (looked for {path})")
-        data = yaml.safe_load(path.read_text())
+        data = load_yaml(path)          # the one strict reading (YAML 1.2 numbers, duplicate keys refused)
         changed = False
         if isinstance(self.earth_rotation, bool):
             data.setdefault("flags", {})["rotation"] = self.earth_rotation
