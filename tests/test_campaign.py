@@ -13,9 +13,9 @@ from scipy.io import loadmat
 from hsct_sim import linearize, load_scenario
 from hsct_sim.app.cli import main
 from hsct_sim.campaign.database import read_json, statespace_models
-from hsct_sim.campaign.dispersions import build_batch, draw
+from hsct_sim.campaign.dispersions import build_batch, draw, run_model
 from hsct_sim.campaign.finish import finish
-from hsct_sim.campaign.metrics import run_metrics
+from hsct_sim.campaign.metrics import batch_metrics
 from hsct_sim.campaign.runner import CampaignError, batches, execute_batch, run_campaign
 from hsct_sim.campaign.single_run import campaign_runs
 from hsct_sim.campaign.spec import load_campaign, parse_campaign
@@ -97,6 +97,23 @@ def test_batched_model_carries_each_runs_mass_and_multipliers(tmp_path):
     assert np.ptp(ev.outputs["xcg_pmac"]) > 0 and np.ptp(batch.x0[:, 0]) > 0
 
 
+def test_each_aircraft_of_a_batch_reads_its_own_sensor_as_a_model_of_that_run_alone(tmp_path):
+    spec = parse_campaign(mc_raw(short_scenario(tmp_path)), "s.yaml")
+    scenario = load_scenario(spec.scenario)
+    batch = build_batch(spec, scenario, [0, 1, 2])
+    u = np.repeat(scenario.u0[None], 3, axis=0)
+    ev = batch.model.evaluate(batch.x0, u)
+    assert len(batch.model.sensors_bs_bl_wl_in) == len(scenario.sensor_names)      # k sensors, not k per run
+    for a in range(3):
+        alone = run_model(spec, scenario, a)
+        assert alone.sensors_bs_bl_wl_in[0, 0] == scenario.model.sensors_bs_bl_wl_in[0, 0] + \
+            batch.draws[a]["sensor_pilot_dbs_in"]
+        one = alone.evaluate(batch.x0[a:a + 1], u[:1])
+        for name in ("nx_s1_g", "ny_s1_g", "nz_s1_g"):
+            assert ev.outputs[name][a] == one.outputs[name][0]                         # to the bit
+    assert np.ptp(ev.outputs["ny_s1_g"]) > 0
+
+
 def test_interrupted_campaign_resumes_and_equals_an_uninterrupted_one(tmp_path):
     spec = parse_campaign(mc_raw(short_scenario(tmp_path)), "s.yaml")
 
@@ -148,7 +165,7 @@ def test_rerun_from_campaign_is_exact_and_writes_a_bag(tmp_path):
     assert all(r["status"] == "ok" for r in rows)
     assert any(not r["passed"] for r in rows) and all(("beta_peak_deg" in r["reason"]) != r["passed"] for r in rows)
     scenario, th = campaign_runs(spec, [3])[3]
-    m = run_metrics(th, 0, scenario.sensor_names, 0, spec.settle_band_dps)
+    m = {k: float(v[0]) for k, v in batch_metrics(th, scenario.sensor_names, spec.settle_band_dps).items()}
     assert all(m[k] == rows[3][k] for k in m)           # to the bit
     assert main(["run", "--from-campaign", str(results), "--index", "3", "--out", str(tmp_path / "r")]) == 0
     assert (tmp_path / "r" / "mc_test_run3_bag").is_dir() and (tmp_path / "r" / "mc_test_run3.png").exists()

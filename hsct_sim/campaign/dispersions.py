@@ -8,7 +8,8 @@ come from child ``(k, 0)`` in a fixed order of names, its turbulence seed from c
 A batch of runs is one :class:`hsct_sim.vehicle.model.AircraftModel` with one row per run:
 mass properties with a leading run axis (eq. [RH 2.13] per aircraft), the aerodynamic and thrust
 multipliers as per-aircraft factors on the components' outputs, one Dryden source per run
-(its own seed, sigma scaled by its severity), and every run's own sensors (run i reads its own).
+(its own seed, sigma scaled by its severity), and every run's own sensor positions (the model's k
+sensors, each aircraft's at its own place).
 """
 from __future__ import annotations
 
@@ -106,7 +107,8 @@ class BatchTurbulence:
         self._z_u, self._s_lat = np.empty(n), np.empty((n, 2, 2))
         self.sources = []
         for i, s in enumerate(seeds):
-            source = copy.deepcopy(prototype)
+            # A shallow copy shares the read-only tables; the filter states and the generator are its own.
+            source = copy.copy(prototype)
             source.use_state_arrays(self._z_u[i:i + 1], self._s_lat[i:i + 1])
             source.reset(int(s))
             self.sources.append(source)
@@ -132,7 +134,7 @@ class Batch:
     model: AircraftModel
     x0: np.ndarray                    # (n, n_states)
     turbulence: BatchTurbulence | None
-    sensor_names: tuple               # the scenario's sensors; run i's are model sensors i*k .. i*k + k - 1
+    sensor_names: tuple               # the scenario's sensors: the model's, each run's at its own positions
     draws: list                       # each run's dispersions
 
 
@@ -142,16 +144,7 @@ def build_batch(spec: CampaignSpec, scenario: Scenario, indices) -> Batch:
     base = scenario.model
     vehicle = scenario.vehicle
     mass_dispersed = any(k in spec.dispersions for k in ("weight_lbf", "xcg_pmac", "inertia_scale"))
-    sensors = np.asarray(base.sensors_bs_bl_wl_in, dtype=float).reshape(-1, 3)
-    names = scenario.sensor_names
-    per_run = []
-    for d in draws:
-        s = sensors.copy()
-        for k, name in enumerate(names):
-            for j, axis in enumerate(("bs_in", "bl_in", "wl_in")):
-                s[k, j] += d.get(f"sensor_{name}_d{axis}", 0.0)
-        per_run.append(s)
-    model = AircraftModel(vehicle, base.mass, base.earth, base.options, np.concatenate(per_run) if len(sensors) else ())
+    model = AircraftModel(vehicle, base.mass, base.earth, base.options, base.sensors_bs_bl_wl_in)
     _disperse(model, spec, scenario, draws, mass_dispersed)
     x0 = np.repeat(np.atleast_2d(scenario.x0), n, axis=0)
     for key, (col, scale) in _STATE_OF_OFFSET.items():
@@ -161,24 +154,37 @@ def build_batch(spec: CampaignSpec, scenario: Scenario, indices) -> Batch:
     if scenario.dryden or "turbulence_severity" in spec.dispersions:
         turbulence = BatchTurbulence([d["turbulence_seed"] for d in draws],
                                      [d.get("turbulence_severity", 1.0) for d in draws])
-    return Batch(model, x0, turbulence, names, draws)
+    return Batch(model, x0, turbulence, scenario.sensor_names, draws)
+
+
+def _run_sensors(scenario: Scenario, d: dict) -> np.ndarray:
+    """Run ``d``'s sensor positions (k, 3) (BS, BL, WL in): the scenario's, each moved by its dispersion."""
+    s = np.asarray(scenario.model.sensors_bs_bl_wl_in, dtype=float).reshape(-1, 3).copy()
+    for k, name in enumerate(scenario.sensor_names):
+        for j, axis in enumerate(("bs_in", "bl_in", "wl_in")):
+            s[k, j] += d.get(f"sensor_{name}_d{axis}", 0.0)
+    return s
 
 
 def run_model(spec: CampaignSpec, scenario: Scenario, index: int) -> AircraftModel:
-    """Run ``index``'s model as one aircraft with its own mass properties (what its logs describe)."""
-    one = build_batch(spec, scenario, [index]).model
+    """Run ``index``'s model as one aircraft with its own mass properties and sensors (what its logs describe)."""
     d = draw(spec, index)
     mass_dispersed = any(k in spec.dispersions for k in ("weight_lbf", "xcg_pmac", "inertia_scale"))
     mass = _run_mass(scenario, d) if mass_dispersed else scenario.model.mass
-    model = AircraftModel(one.vehicle, mass, one.earth, one.options, one.sensors_bs_bl_wl_in)
-    _disperse(model, spec, scenario, [d], False)
+    base = scenario.model
+    model = AircraftModel(base.vehicle, mass, base.earth, base.options, _run_sensors(scenario, d))
+    _disperse(model, spec, scenario, [d], False, sensors=False)
     return model
 
 
-def _disperse(model: AircraftModel, spec: CampaignSpec, scenario: Scenario, draws, with_mass: bool) -> None:
-    """The runs' own mass properties (``with_mass``), aerodynamic and thrust multipliers, on ``model``'s rows."""
+def _disperse(model: AircraftModel, spec: CampaignSpec, scenario: Scenario, draws, with_mass: bool,
+              sensors: bool = True) -> None:
+    """The runs' own mass properties (``with_mass``), aerodynamic and thrust multipliers and (``sensors``)
+    sensor positions, on ``model``'s rows."""
     aero = [[d.get(f"aero_{c}_scale", 1.0) for c in AERO_COEFFICIENTS] for d in draws]
+    sensors_dispersed = sensors and len(scenario.sensor_names) and any(k.startswith("sensor_") for k in spec.dispersions)
     model.disperse(mass=[_run_mass(scenario, d) for d in draws] if with_mass else None,
                    aero_multipliers=aero if any(k.startswith("aero_") for k in spec.dispersions) else None,
                    thrust_scale=[d["thrust_scale"] for d in draws]
-                   if "thrust_scale" in spec.dispersions and model.engines is not None else None)
+                   if "thrust_scale" in spec.dispersions and model.engines is not None else None,
+                   sensors_bs_bl_wl_in=[_run_sensors(scenario, d) for d in draws] if sensors_dispersed else None)

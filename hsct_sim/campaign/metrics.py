@@ -22,33 +22,36 @@ def metric_names(sensor_names) -> list:
     return names
 
 
-def run_metrics(th, aircraft: int, sensor_names, sensor_base: int, settle_band_dps: float) -> dict:
-    """Peaks and extremes of one aircraft of a batch; its sensors are the model's ``sensor_base + k + 1``.
+def batch_metrics(th, sensor_names, settle_band_dps: float) -> dict:
+    """Peaks and extremes of every aircraft of a batch at once: {metric: (n,) array}.
 
+    The k-th of ``sensor_names`` is the model's sensor k + 1 (each aircraft's at its own position).
     ``settle_time_s``: the last time any body rate exceeded ``settle_band_dps`` (0 if none ever did; the
     run's end if one still does).
     """
-    col = lambda name: np.asarray(th[name][:, aircraft], dtype=float)   # noqa: E731
-    rates = np.abs(th.states[:, aircraft, S.P:S.R + 1]) * DEG
-    moving = np.nonzero(np.any(rates > settle_band_dps, axis=1))[0]
-    m = {"alpha_max_deg": col("alpha_rad").max() * DEG, "alpha_min_deg": col("alpha_rad").min() * DEG,
-         "beta_peak_deg": np.abs(col("beta_rad")).max() * DEG, "nz_max_g": col("nz_g").max(),
-         "nz_min_g": col("nz_g").min(), "ny_peak_g": np.abs(col("ny_g")).max(),
-         "phi_peak_deg": np.abs(col("phi")).max() * DEG, "p_peak_dps": rates[:, 0].max(),
-         "q_peak_dps": rates[:, 1].max(), "r_peak_dps": rates[:, 2].max(), "h_min_ft": col("h").min(),
-         "vt_min_fps": col("vt_fps").min(), "mach_min": col("mach").min(),
-         "settle_time_s": float(th.time_s[moving[-1]]) if len(moving) else 0.0}
+    col = lambda name: np.asarray(th[name], dtype=float)   # noqa: E731   (time, aircraft)
+    rates = np.abs(th.states[:, :, S.P:S.R + 1]) * DEG
+    moving = np.any(rates > settle_band_dps, axis=2)
+    last = len(th.time_s) - 1 - np.argmax(moving[::-1], axis=0)
+    settle = np.where(moving.any(axis=0), np.asarray(th.time_s, dtype=float)[last] if len(th.time_s) else 0.0, 0.0)
+    m = {"alpha_max_deg": col("alpha_rad").max(axis=0) * DEG, "alpha_min_deg": col("alpha_rad").min(axis=0) * DEG,
+         "beta_peak_deg": np.abs(col("beta_rad")).max(axis=0) * DEG, "nz_max_g": col("nz_g").max(axis=0),
+         "nz_min_g": col("nz_g").min(axis=0), "ny_peak_g": np.abs(col("ny_g")).max(axis=0),
+         "phi_peak_deg": np.abs(col("phi")).max(axis=0) * DEG, "p_peak_dps": rates[:, :, 0].max(axis=0),
+         "q_peak_dps": rates[:, :, 1].max(axis=0), "r_peak_dps": rates[:, :, 2].max(axis=0),
+         "h_min_ft": col("h").min(axis=0), "vt_min_fps": col("vt_fps").min(axis=0),
+         "mach_min": col("mach").min(axis=0), "settle_time_s": settle}
     for k, s in enumerate(sensor_names):
-        j = sensor_base + k + 1
-        m[f"ny_peak_{s}_g"] = np.abs(col(f"ny_s{j}_g")).max()
-        m[f"nz_max_{s}_g"] = col(f"nz_s{j}_g").max()
-        m[f"nz_min_{s}_g"] = col(f"nz_s{j}_g").min()
-    return {k: float(v) for k, v in m.items()}
+        m[f"ny_peak_{s}_g"] = np.abs(col(f"ny_s{k + 1}_g")).max(axis=0)
+        nz = col(f"nz_s{k + 1}_g")
+        m[f"nz_max_{s}_g"], m[f"nz_min_{s}_g"] = nz.max(axis=0), nz.min(axis=0)
+    return m
 
 
-def histories(th, aircraft: int, every: int) -> dict:
-    """The summary's time histories of one aircraft, every ``every``-th recorded sample."""
-    out = {"time_s": np.asarray(th.time_s[::every], dtype=float)}
-    for name, signal, scale in HISTORY_SIGNALS:
-        out[name] = np.asarray(th[signal][::every, aircraft], dtype=float) * scale
-    return out
+def histories(th, every: int) -> list:
+    """The summary's time histories of every aircraft of a batch, every ``every``-th recorded sample:
+    one dict per aircraft, the time and each of :data:`HISTORY_SIGNALS` in its unit."""
+    time_s = np.asarray(th.time_s[::every], dtype=float)
+    signals = {name: np.ascontiguousarray((np.asarray(th[signal][::every], dtype=float) * scale).T)
+               for name, signal, scale in HISTORY_SIGNALS}
+    return [{"time_s": time_s, **{name: v[a] for name, v in signals.items()}} for a in range(th.states.shape[1])]

@@ -14,7 +14,7 @@ import numpy as np
 from ..sim.scenario import Scenario, load_scenario
 from ..sim.simulation import SimulationError, simulate
 from .dispersions import build_batch, check_against_scenario, draw
-from .metrics import HISTORY_SIGNALS, histories, metric_names, run_metrics
+from .metrics import HISTORY_SIGNALS, batch_metrics, histories, metric_names
 from .spec import CampaignSpec
 
 _SCENARIOS: dict = {}     # one worker runs many batches of one scenario: read it once per file version
@@ -64,15 +64,14 @@ def run_batch(spec: CampaignSpec, indices, scenario: Scenario | None = None) -> 
             parts = [run_batch(spec, [i], scenario) for i in indices]
             return [r for p in parts for r in p[0]], [h for p in parts for h in p[1]]
         return [_failed_row(spec, scenario, indices[0], failure)], [_empty_history(indices[0])]
-    k = len(scenario.sensor_names)
-    rows, hists = [], []
+    values = batch_metrics(th, scenario.sensor_names, spec.settle_band_dps)
+    rows = []
     for a, (i, d) in enumerate(zip(indices, batch.draws)):
-        metrics = run_metrics(th, a, scenario.sensor_names, a * k, spec.settle_band_dps)
+        metrics = {name: float(v[a]) for name, v in values.items()}
         failed = [lim for lim in spec.limits if not lim.passed(metrics.get(lim.metric, np.nan))]
         rows.append(_row(spec, scenario, i, d, "ok", "; ".join(_limit_text(lim, metrics) for lim in failed),
                          not failed, metrics))
-        hists.append({"index": i, **histories(th, a, spec.history_every)})
-    return rows, hists
+    return rows, [{"index": i, **h} for i, h in zip(indices, histories(th, spec.history_every))]
 
 
 def _limit_text(lim, metrics):

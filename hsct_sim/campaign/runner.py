@@ -173,26 +173,48 @@ def _run_on_ray(todo, args, address, workers, finished):
             finished(pending.pop(ref), ray.get(ref))
 
 
-def merge(spec: CampaignSpec, folder) -> Path:
-    """results.parquet: every batch's rows in run order; checks that each run is there exactly once."""
+def batch_files(spec: CampaignSpec, folder, extra: bool = False) -> list:
+    """The batch files (rows, or ``extra`` histories / linear models) on disk, in run order."""
     folder = Path(folder)
-    parts = [pq.read_table(_batch_path(folder, b)) for b, _ in batches(spec) if _batch_path(folder, b).exists()]
-    table = pa.concat_tables(parts, promote_options="default").sort_by("index") if parts else _table([])
-    index = table["index"].to_pylist()
-    if index != list(range(spec.size)):
-        missing = sorted(set(range(spec.size)) - set(index))
-        dup = len(index) - len(set(index))
+    return [p for p in (_batch_path(folder, b, extra) for b, _ in batches(spec)) if p.exists()]
+
+
+def merge(spec: CampaignSpec, folder) -> Path:
+    """results.parquet: every batch's rows in run order, streamed one batch at a time (a row group each);
+    checks first that each run is there exactly once."""
+    folder = Path(folder)
+    missing, dup = [], 0
+    for b, idx in batches(spec):
+        path = _batch_path(folder, b)
+        have = pq.read_table(path, columns=["index"])["index"].to_pylist() if path.exists() else []
+        if have != idx:
+            missing += sorted(set(idx) - set(have))
+            dup += len(have) - len(set(have) & set(idx))
+    if missing or dup:
         raise CampaignError(f"{folder}: {len(missing)} runs missing (first {missing[:5]}), {dup} duplicated; "
                             "--resume runs the missing batches")
+    paths = batch_files(spec, folder)
+    schema = pa.unify_schemas([pq.read_schema(p) for p in paths], promote_options="default")
     out = folder / RESULTS_NAME
-    _write(table, out)
+    tmp = out.with_name(f".{out.name}.{os.getpid()}.tmp")
+    with pq.ParquetWriter(tmp, schema) as writer:
+        for p in paths:
+            writer.write_table(_conform(pq.read_table(p), schema))
+    os.replace(tmp, out)
     return out
+
+
+def _conform(table: pa.Table, schema: pa.Schema) -> pa.Table:
+    """``table`` with ``schema``'s columns, a column it lacks as nulls (as ``concat_tables`` promotes)."""
+    if table.schema == schema:
+        return table
+    return pa.Table.from_arrays([table[f.name].cast(f.type) if f.name in table.column_names
+                                 else pa.nulls(table.num_rows, f.type) for f in schema], schema=schema)
 
 
 def extra_table(spec: CampaignSpec, folder) -> pa.Table:
     """Every batch's time histories (Monte Carlo) or linear-model entries (sweep), in run order."""
-    folder = Path(folder)
-    parts = [pq.read_table(_batch_path(folder, b, extra=True)) for b, _ in batches(spec)]
+    parts = [pq.read_table(p) for p in batch_files(spec, folder, extra=True)]
     parts = [p for p in parts if p.num_rows]
     return pa.concat_tables(parts, promote_options="default").sort_by("index") if parts else _table([])
 

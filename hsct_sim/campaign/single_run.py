@@ -2,14 +2,13 @@
 
 The run is flown inside its own batch (the same batch the campaign flew, so the numbers are
 the campaign's to the bit), or alone when the campaign had to fly that batch run by run; its
-aircraft is cut out of the batch with its own sensors renamed ``s1..sk``, and written as a CSV,
-an MCAP bag (the scenario's YAML carries the dispersions in ``notes``) and a PNG.
+aircraft is cut out of the batch (each aircraft's sensors are the model's ``s1..sk``, at its own
+positions), and written as a CSV, an MCAP bag (the scenario's YAML carries the dispersions in ``notes``) and a PNG.
 """
 from __future__ import annotations
 
 import dataclasses
 import json
-import re
 from pathlib import Path
 
 from ..recording import record_time_history
@@ -21,18 +20,11 @@ from .montecarlo import fly, scenario_of
 from .runner import batches
 from .spec import CampaignSpec
 
-_SENSOR = re.compile(r"n([xyz])_s(\d+)_g")
 
-
-def _aircraft(th: TimeHistory, a: int, k: int) -> TimeHistory:
-    outputs = {}
-    for name, v in th.outputs.items():
-        m = _SENSOR.fullmatch(name)
-        if m is None:
-            outputs[name] = v[:, a:a + 1]
-        elif a * k < int(m[2]) <= (a + 1) * k:
-            outputs[f"n{m[1]}_s{int(m[2]) - a * k}_g"] = v[:, a:a + 1]
-    return dataclasses.replace(th, states=th.states[:, a:a + 1], inputs=th.inputs[:, a:a + 1], outputs=outputs)
+def _aircraft(th: TimeHistory, a: int) -> TimeHistory:
+    return dataclasses.replace(th, states=th.states[:, a:a + 1], inputs=th.inputs[:, a:a + 1],
+                               commanded_inputs=th.commanded_inputs[:, a:a + 1],
+                               outputs={name: v[:, a:a + 1] for name, v in th.outputs.items()})
 
 
 def campaign_runs(spec: CampaignSpec, wanted) -> dict:
@@ -43,7 +35,6 @@ def campaign_runs(spec: CampaignSpec, wanted) -> dict:
         if not 0 <= index < spec.size:
             raise ValueError(f"run index {index} outside the campaign's 0..{spec.size - 1}")
     scenario = scenario_of(spec)
-    k = len(scenario.sensor_names)
     out = {}
     for _, indices in batches(spec):
         mine = [i for i in wanted if i in indices]
@@ -70,7 +61,7 @@ def campaign_runs(spec: CampaignSpec, wanted) -> dict:
                 duration_s=scenario.duration_s if spec.duration_s is None else spec.duration_s,
                 turbulence_seed=int(d["turbulence_seed"]), dryden=batch.turbulence is not None,
                 raw={**scenario.raw, "notes": note})
-            out[index] = (run_scenario, _aircraft(th, a, k))
+            out[index] = (run_scenario, _aircraft(th, a))
     return out
 
 

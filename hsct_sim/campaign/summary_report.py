@@ -18,22 +18,39 @@ SWEEP_MAPS = ("sp_wn_rps", "sp_zeta", "dr_wn_rps", "dr_zeta", "roll_tau_s", "sta
               "trim_DSTAB", "trim_PLA1")
 
 
+_NOT_METRICS = ("index", "status", "reason", "passed", "turbulence_seed")
+CDF_POINTS = 2000        # points drawn of each empirical CDF (the sorted values at evenly spaced ranks)
+
+
 def _finite(values):
     v = np.asarray(values, dtype=float)
     return v[np.isfinite(v)]
 
 
-def montecarlo_summary(spec, rows: list, folder) -> str:
-    ok = [r for r in rows if r["status"] == "ok"]
-    failed = [r for r in rows if r["status"] != "ok"]
-    passed = sum(r["passed"] for r in rows)
-    metrics = [c for c in rows[0] if c not in ("index", "status", "reason", "passed", "turbulence_seed")
-               and not c.startswith("disp_")] if rows else []
-    lines = [f"campaign {spec.name}: {len(rows)} runs, {len(ok)} flown to the end, {len(failed)} failed, "
-             f"{passed} passed every limit"]
+def metric_columns(results) -> list:
+    """The metric columns of a Monte Carlo results table, in order."""
+    return [c for c in results.column_names if c not in _NOT_METRICS and not c.startswith("disp_")]
+
+
+def _numpy(results, name):
+    return results[name].to_numpy(zero_copy_only=False)
+
+
+def _rows(results, mask, limit=None) -> list:
+    """The rows (dicts) of ``results`` where ``mask``, the first ``limit`` of them."""
+    where = np.nonzero(mask)[0][:limit]
+    return results.take(where).to_pylist() if len(where) else []
+
+
+def montecarlo_summary(spec, results, folder) -> str:
+    """The summary text of a Monte Carlo results table (pyarrow; only its columns are read, one at a time)."""
+    ok = _numpy(results, "status") == "ok" if results.num_rows else np.zeros(0, bool)
+    passed = int(np.count_nonzero(_numpy(results, "passed"))) if results.num_rows else 0
+    lines = [f"campaign {spec.name}: {results.num_rows} runs, {int(ok.sum())} flown to the end, "
+             f"{int((~ok).sum())} failed, {passed} passed every limit"]
     lines.append(f"  {'metric':<22}" + "".join(f"{'p' + str(p):>11}" for p in PERCENTILES) + f"{'min':>11}{'max':>11}")
-    for m in metrics:
-        v = _finite([r[m] for r in ok])
+    for m in metric_columns(results) if results.num_rows else []:
+        v = _finite(_numpy(results, m)[ok])
         if len(v):
             lines.append(f"  {m:<22}" + "".join(f"{np.percentile(v, p):11.4g}" for p in PERCENTILES)
                          + f"{v.min():11.4g}{v.max():11.4g}")
@@ -41,40 +58,43 @@ def montecarlo_summary(spec, rows: list, folder) -> str:
         lines.append("limits: " + ", ".join(f"{lim.metric} " + " ".join(
             s for s in (f">= {lim.minimum:g}" if lim.minimum is not None else "",
                         f"<= {lim.maximum:g}" if lim.maximum is not None else "") if s) for lim in spec.limits))
-    for r in worst_runs(spec, rows):
+    for r in worst_runs(spec, results):
         lines.append(f"worst {spec.worst_metric} = {r[spec.worst_metric]:.4g}: run {r['index']}  "
                      + RERUN.format(folder=folder, index=r["index"]))
-    for r in failed[:20]:
+    for r in _rows(results, ~ok, 20):
         lines.append(f"failed run {r['index']}: {r['reason']}  " + RERUN.format(folder=folder, index=r["index"]))
-    for r in [r for r in ok if not r["passed"]][:20]:
+    for r in _rows(results, ok & ~_numpy(results, "passed").astype(bool), 20) if results.num_rows else []:
         lines.append(f"outside limits, run {r['index']}: {r['reason']}")
     return "\n".join(lines)
 
 
-def worst_runs(spec, rows: list) -> list:
-    """The ``worst.count`` flown runs with the largest ``worst.metric`` (the smallest for a ``*_min*`` metric)."""
-    if not spec.worst_metric or not spec.worst_count:
+def worst_runs(spec, results) -> list:
+    """The ``worst.count`` flown runs (rows) with the largest ``worst.metric`` (the smallest for a ``*_min*`` one)."""
+    if not spec.worst_metric or not spec.worst_count or not results.num_rows:
         return []
-    ok = [r for r in rows if r["status"] == "ok" and np.isfinite(r.get(spec.worst_metric, np.nan))]
+    v = _numpy(results, spec.worst_metric).astype(float)
+    index = _numpy(results, "index")
+    ok = np.nonzero((_numpy(results, "status") == "ok") & np.isfinite(v))[0]
     sign = 1.0 if "_min" in spec.worst_metric else -1.0
-    return sorted(ok, key=lambda r: (sign * r[spec.worst_metric], r["index"]))[:spec.worst_count]
+    order = ok[np.lexsort((index[ok], sign * v[ok]))][:spec.worst_count]
+    return results.take(order).to_pylist()
 
 
-def plot_metrics(spec, rows: list, path) -> Path:
+def plot_metrics(spec, results, path) -> Path:
     """A histogram and the empirical CDF of each metric of the flown runs, each limit a red line."""
-    ok = [r for r in rows if r["status"] == "ok"]
-    metrics = [m for m in (list(rows[0]) if rows else []) if m not in ("index", "status", "reason", "passed",
-                                                                        "turbulence_seed") and not m.startswith("disp_")]
+    ok = _numpy(results, "status") == "ok" if results.num_rows else np.zeros(0, bool)
+    metrics = metric_columns(results) if results.num_rows else []
     cols = 4
     nrow = max(1, -(-len(metrics) // cols))
     fig, axes = plt.subplots(nrow, cols, figsize=(4 * cols, 2.6 * nrow), squeeze=False)
     limits = {lim.metric: lim for lim in spec.limits}
     for ax, m in zip(axes.flat, metrics):
-        v = np.sort(_finite([r[m] for r in ok]))
+        v = np.sort(_finite(_numpy(results, m)[ok]))
         if len(v):
             ax.hist(v, bins=min(30, max(5, len(v) // 5)), color="0.75")
             cdf = ax.twinx()
-            cdf.plot(v, np.arange(1, len(v) + 1) / len(v), color="C0")
+            rank = np.unique(np.linspace(0, len(v) - 1, min(len(v), CDF_POINTS)).round().astype(int))
+            cdf.plot(v[rank], (rank + 1) / len(v), color="C0")
             cdf.set_ylim(0, 1)
         for bound in (getattr(limits.get(m), "minimum", None), getattr(limits.get(m), "maximum", None)):
             if bound is not None:
@@ -82,26 +102,25 @@ def plot_metrics(spec, rows: list, path) -> Path:
         ax.set_title(m, fontsize=9)
     for ax in list(axes.flat)[len(metrics):]:
         ax.axis("off")
-    fig.suptitle(f"{spec.name}: {len(ok)} runs (histogram, CDF in blue, limits in red)")
+    fig.suptitle(f"{spec.name}: {int(ok.sum())} runs (histogram, CDF in blue, limits in red)")
     return Path(save_figure(fig, path, dpi=90))
 
 
-def plot_bands(spec, histories, path) -> Path:
-    """Percentile bands (5-95 %, median) and the envelope of the main time histories over the flown runs."""
+def plot_bands(spec, bands, path) -> Path:
+    """Percentile bands (5-95 %, median) and the envelope of the main time histories over the flown runs
+    (``bands``: :func:`hsct_sim.campaign.bands.history_bands` with :data:`PERCENTILES`)."""
     fig, axes = plt.subplots(len(HISTORY_SIGNALS), 1, figsize=(9, 1.8 * len(HISTORY_SIGNALS)), sharex=True)
-    runs = [h for h in histories if len(h["time_s"])]
-    if runs:
-        t = np.asarray(runs[0]["time_s"])
+    if bands.runs:
+        t = bands.time_s
         for ax, (name, _, _) in zip(axes, HISTORY_SIGNALS):
-            y = np.array([h[name] for h in runs if len(h[name]) == len(t)])
-            lo, mid, hi = np.percentile(y, PERCENTILES, axis=0)
-            ax.fill_between(t, y.min(axis=0), y.max(axis=0), color="0.9", label="min-max")
+            lo, mid, hi = bands.values[name]
+            ax.fill_between(t, bands.minimum[name], bands.maximum[name], color="0.9", label="min-max")
             ax.fill_between(t, lo, hi, color="C0", alpha=0.35, label="5-95 %")
             ax.plot(t, mid, color="C0", label="median")
             ax.set_ylabel(name, fontsize=8)
         axes[0].legend(fontsize=7, loc="upper right")
     axes[-1].set_xlabel("time [s]")
-    fig.suptitle(f"{spec.name}: {len(runs)} runs")
+    fig.suptitle(f"{spec.name}: {bands.runs} runs")
     return Path(save_figure(fig, path, dpi=90))
 
 

@@ -146,16 +146,20 @@ class AircraftModel:
         """``(KernelData, fdata, idata)``: the model packed for the compiled kernels (built once)."""
         return self._kernel
 
-    def disperse(self, mass=None, aero_multipliers=None, thrust_scale=None) -> None:
+    def disperse(self, mass=None, aero_multipliers=None, thrust_scale=None, sensors_bs_bl_wl_in=None) -> None:
         """Give each aircraft of a batch its own variations (Monte Carlo runs); evaluations then take that many.
 
         ``mass``: one :class:`~hsct_sim.vehicle.mass.MassProperties` per aircraft, constant (replacing the
         mass model); ``aero_multipliers`` (n, 6): factors on the steady CD CY CL Cl Cm Cn; ``thrust_scale``
-        (n,): a factor on every engine's thrust.  The sensors' offsets follow each aircraft's CG.
+        (n,): a factor on every engine's thrust; ``sensors_bs_bl_wl_in`` (n, k, 3): each aircraft's own
+        positions of the model's k sensors (BS, BL, WL in), in place of the model's.  The sensors' offsets
+        follow each aircraft's CG.
         """
-        given = [v for v in (mass, aero_multipliers, thrust_scale) if v is not None]
+        given = [v for v in (mass, aero_multipliers, thrust_scale, sensors_bs_bl_wl_in) if v is not None]
         n = len(given[0]) if given else 1
-        rows, flags = np.zeros((n, K.D_SIZE)), 0
+        k = len(self.sensors_bs_bl_wl_in)
+        rows = np.zeros((n, K.D_SIZE + (3 * k if sensors_bs_bl_wl_in is not None else 0)))
+        flags = 0
         if mass is not None:
             flags |= K.DISPERSED_MASS
             for i, mp in enumerate(mass):
@@ -166,6 +170,9 @@ class AircraftModel:
         if thrust_scale is not None:
             flags |= K.DISPERSED_THRUST
             rows[:, K.D_THRUST] = np.asarray(thrust_scale, dtype=float).reshape(n)
+        if sensors_bs_bl_wl_in is not None:
+            flags |= K.DISPERSED_SENSORS
+            rows[:, K.D_SIZE:] = np.asarray(sensors_bs_bl_wl_in, dtype=float).reshape(n, 3 * k)
         if any(len(v) != n for v in given):
             raise ValueError("every dispersion needs one entry per aircraft")
         self.dispersion = rows

@@ -50,9 +50,10 @@ EARTH_ROUND, EARTH_FLAT, EARTH_WGS84 = range(3)
 
 # Per-aircraft variations of a batch (Monte Carlo runs), one row per aircraft: the mass properties
 # (mass_at's MS_* order), multipliers of the six steady coefficients (CD CY CL Cl Cm Cn) and of the
-# thrust.  MH_DISPERSED says which parts of the row are used (bits).
+# thrust, then (DISPERSED_SENSORS) the aircraft's own sensor positions (BS, BL, WL in, 3 per sensor) from
+# D_SIZE on.  MH_DISPERSED says which parts of the row are used (bits).
 D_MASS, D_AERO, D_THRUST, D_SIZE = 0, MS_SIZE, MS_SIZE + 6, MS_SIZE + 7
-DISPERSED_MASS, DISPERSED_AERO, DISPERSED_THRUST = 1, 2, 4
+DISPERSED_MASS, DISPERSED_AERO, DISPERSED_THRUST, DISPERSED_SENSORS = 1, 2, 4, 8
 
 STATUS_OK, STATUS_ALTITUDE = 0, 1
 
@@ -383,13 +384,14 @@ def evaluate_aircraft(x, u, wind_ned, gust_body, fdata, idata, dispersion, want_
         out[O_ENGINES + 2 * k], out[O_ENGINES + 2 * k + 1] = thrust[k], plaf[k]
     # Sensors [RH 6.2-6.3]: offsets from the CG of this evaluation (it moves as a rocket burns).
     so = idata[MH_SENSORS]
+    positions = dispersion[D_SIZE:] if dispersed & DISPERSED_SENSORS else fdata[so:]
     base = O_ENGINES + 2 * n_engines
     wd = vdot[3:]
     off, lever, tmp = np.empty(3), np.empty(3), np.empty(3)
     for k in range(idata[MH_N_SENSORS]):
-        off[0] = -(fdata[so + 3 * k] - ms[MS_CG]) / 12.0
-        off[1] = (fdata[so + 3 * k + 1] - ms[MS_CG + 1]) / 12.0
-        off[2] = -(fdata[so + 3 * k + 2] - ms[MS_CG + 2]) / 12.0
+        off[0] = -(positions[3 * k] - ms[MS_CG]) / 12.0
+        off[1] = (positions[3 * k + 1] - ms[MS_CG + 1]) / 12.0
+        off[2] = -(positions[3 * k + 2] - ms[MS_CG + 2]) / 12.0
         _cross(p, q, r, off[0], off[1], off[2], tmp)
         _cross(p, q, r, tmp[0], tmp[1], tmp[2], lever)
         _cross(wd[0], wd[1], wd[2], off[0], off[1], off[2], tmp)
