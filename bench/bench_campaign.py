@@ -115,7 +115,11 @@ def main(argv=None) -> int:
     length = f"{args.duration:g} s" if args.duration else "20 s"
     print(f"Monte Carlo: {spec.runs} runs of the check case ({length} each) in {n_batches} batches of "
           f"{spec.batch_size}, {os.cpu_count()} cores, load average {os.getloadavg()[0]:.1f} at the start")
-    work = Path(tempfile.mkdtemp(prefix="bench_campaign_"))
+    with tempfile.TemporaryDirectory(prefix="bench_campaign_") as tmp:
+        return _run(args, spec, n_batches, Path(tmp))
+
+
+def _run(args, spec, n_batches, work) -> int:
     results = {f"local, {args.workers} processes": _timed(spec, work / "local", workers=args.workers)}
     ray_start = None
     if not args.no_ray:

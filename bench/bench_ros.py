@@ -5,6 +5,8 @@
 1. real time at 100 Hz: period jitter of /clock as a subscriber in another process sees it;
 2. free-run at 40 Hz with every topic published every step and recorded by the recorder node:
    real-time factor, and the fraction of steps the recorder got (also without any subscriber);
+   its floor, measured alongside: an rclpy publisher of the same messages (bench_recorder.py's, CDR
+   encoded up front) doing nothing else, flat out, to the recorder node: what rclpy and DDS allow here;
 3. service latency (client to answer) of trim and linearize.
 Needs the ROS 2 set-up (tools/setup_env.sh VENV --ros).
 """
@@ -153,6 +155,15 @@ def free_run_unobserved(b: Bench, seconds: float) -> dict:
     return {"wall_s": wall, "sim_s": t, "real_time_factor": t / wall}
 
 
+def publisher_floor(b: Bench, seconds: float) -> dict:
+    """The same topics from a publisher doing nothing else, flat out, recorded (bench_recorder.one_run)."""
+    from bench_recorder import encoded_topics, one_run
+    steps = max(2, int(round(seconds * 4000)))
+    r = one_run(encoded_topics(steps), b.domain_id, b.tmp, 0.0, 1.0)
+    return {"steps": steps, "steps_per_s": r["offered_steps_per_s"], "real_time_factor": r["offered_steps_per_s"] / 40.0,
+            "recorded_fraction": r["recorded_fraction"]}
+
+
 def service_latency(b: Bench, n: int) -> dict:
     proc = b.start("dynamics", {"scenario": "supersonic_cruise", "start_paused": True})
     trim = b.node.create_client(Trim, "trim")
@@ -193,6 +204,7 @@ def main(argv=None) -> int:
             results = {"real_time_100hz": real_time_jitter(b, args.seconds),
                        "free_run_40hz_recorded": free_run(b, args.seconds),
                        "free_run_40hz_unobserved": free_run_unobserved(b, args.seconds),
+                       "publisher_floor_recorded": publisher_floor(b, args.seconds),
                        "service_latency": service_latency(b, args.calls)}
         finally:
             b.close()
@@ -208,6 +220,10 @@ def main(argv=None) -> int:
           f"steps, a second subscriber {fr['bench_subscriber_fraction']:.1%}")
     print(f"free-run, 40 Hz, no subscriber: real-time factor {fu['real_time_factor']:.1f}x "
           f"({fu['sim_s']:.1f} sim s in {fu['wall_s']:.1f} wall s)")
+    fl = results["publisher_floor_recorded"]
+    print(f"floor: a publisher of the same messages doing nothing else, recorded: {fl['real_time_factor']:.1f}x at 40 Hz "
+          f"({fl['steps_per_s']:,.0f} steps/s, recorder got {fl['recorded_fraction']:.1%}); the node recorded reaches "
+          f"{fr['real_time_factor'] / fl['real_time_factor']:.2f} of it")
     for name, s in results["service_latency"].items():
         print(f"service {name}: p50 {s['ms_p50']:.1f} ms, p95 {s['ms_p95']:.1f} ms, max {s['ms_max']:.1f} ms "
               f"({s['n']} calls)")
