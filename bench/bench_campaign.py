@@ -102,10 +102,10 @@ def main(argv=None) -> int:
     ap.add_argument("--points", type=int, default=0, help="sweep points (default: the whole shipped grid)")
     ap.add_argument("--duration", type=float, help="run length, s (default: the check case's 20 s)")
     ap.add_argument("--quick", action="store_true",
-                    help="start-up check: 8 runs of 2 s in batches of 2, every configuration, 2 sweep points")
+                    help="start-up check: 8 runs of 2 s in batches of 2, local and Ray, 2 sweep points")
     args = ap.parse_args(argv)
     if args.quick:
-        args.runs, args.batch_size, args.points, args.duration, args.in_process = 8, 2, 2, 2.0, True
+        args.runs, args.batch_size, args.points, args.duration = 8, 2, 2, 2.0
     mc = load_campaign("check_case_montecarlo", "montecarlo")
     raw = {**mc.raw, "runs": args.runs, "batch_size": args.batch_size}
     if args.duration:
