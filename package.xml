@@ -7,21 +7,21 @@
   <maintainer email="founders@hsct-sim.invalid">hsct_sim founders</maintainer>
   <license>Apache-2.0</license>
 
+  <!-- Every key below resolves in rosdistro (checked offline: tests/test_packaging.py against the snapshot in
+       tests/data/rosdistro/).  Python requirements of setup.py without a rosdep key are pip-only (README,
+       "rosdep"): rerun-sdk==0.41.* (required), and the optional extras foxglove (foxglove-sdk) and campaign
+       (ray, pyarrow, control); optional ones are not dependencies here, as they are extras in setup.py. -->
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-numba</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
-  <!-- campaigns (hsct_sim.campaign; pip extra "campaign"): Ray tasks, Parquet results, python-control StateSpace -->
-  <exec_depend>python3-ray</exec_depend>
-  <exec_depend>python3-pyarrow</exec_depend>
-  <exec_depend>python3-control</exec_depend>
-  <!-- Run logs (MCAP), Rerun and Foxglove: pip packages; rosdep keys where rosdistro has them. -->
-  <exec_depend>python3-mcap-pip</exec_depend>
-  <exec_depend>python3-mcap-ros2-support-pip</exec_depend>
-  <exec_depend>python3-rerun-sdk-pip</exec_depend>
-  <exec_depend>python3-foxglove-sdk-pip</exec_depend>
+  <!-- pip: mcap-ros2-support, and mcap with it -->
+  <exec_depend>mcap-ros2-support</exec_depend>
   <exec_depend>rclpy</exec_depend>
+  <exec_depend>rcl_interfaces</exec_depend>
+  <exec_depend>ament_index_python</exec_depend>
+  <exec_depend>rmw_fastrtps_cpp</exec_depend>
   <exec_depend>builtin_interfaces</exec_depend>
   <exec_depend>std_msgs</exec_depend>
   <exec_depend>std_srvs</exec_depend>
@@ -38,6 +38,8 @@
   <test_depend>python3-pytest-xdist</test_depend>
   <test_depend>python3-rosbags-pip</test_depend>
   <test_depend>python3-websockets</test_depend>
+  <test_depend>python3-psutil</test_depend>
+  <test_depend>python3-pymap3d</test_depend>
 
   <export>
     <build_type>ament_python</build_type>
