@@ -1,5 +1,7 @@
 """The ROS layer's ROS-free parts: these run everywhere, with or without rclpy installed."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -179,11 +181,29 @@ def test_launcher_configuration_and_environment(tmp_path, monkeypatch):
     bad.write_text("/hsct/dynamix:\n  ros__parameters: {}\n")
     with pytest.raises(LaunchError, match="unknown node section"):
         node_sections(bad)
-    monkeypatch.delenv("ROS_AUTOMATIC_DISCOVERY_RANGE", raising=False)
-    env = ros_environment(domain_id=42)
-    assert env["ROS_AUTOMATIC_DISCOVERY_RANGE"] == "LOCALHOST" and env["ROS_DOMAIN_ID"] == "42"
+
+
+def test_loopback_profile_is_applied_unless_the_user_chose_otherwise(monkeypatch):
+    """Unset or LOCALHOST: the shipped loopback profile (range SYSTEM_DEFAULT: rmw's LOCALHOST set-up opens
+    0.0.0.0 sockets); a user's range or profile stands, untouched."""
+    from hsct_sim.ros.environment import loopback_profile
+    monkeypatch.delenv("FASTDDS_DEFAULT_PROFILES_FILE", raising=False)
+    for chosen in (None, "LOCALHOST"):
+        if chosen is None:
+            monkeypatch.delenv("ROS_AUTOMATIC_DISCOVERY_RANGE", raising=False)
+        else:
+            monkeypatch.setenv("ROS_AUTOMATIC_DISCOVERY_RANGE", chosen)
+        env = ros_environment(domain_id=42)
+        assert env["ROS_AUTOMATIC_DISCOVERY_RANGE"] == "SYSTEM_DEFAULT" and env["ROS_DOMAIN_ID"] == "42"
+        assert env["FASTDDS_DEFAULT_PROFILES_FILE"] == loopback_profile() and Path(loopback_profile()).is_file()
+        assert ros_environment(env) == env                     # applying it twice changes nothing
     monkeypatch.setenv("ROS_AUTOMATIC_DISCOVERY_RANGE", "SUBNET")
-    assert ros_environment()["ROS_AUTOMATIC_DISCOVERY_RANGE"] == "SUBNET"   # the user's choice stands
+    env = ros_environment()
+    assert env["ROS_AUTOMATIC_DISCOVERY_RANGE"] == "SUBNET" and "FASTDDS_DEFAULT_PROFILES_FILE" not in env
+    monkeypatch.setenv("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    monkeypatch.setenv("FASTDDS_DEFAULT_PROFILES_FILE", "/my/profile.xml")
+    env = ros_environment()
+    assert env["FASTDDS_DEFAULT_PROFILES_FILE"] == "/my/profile.xml" and env["ROS_AUTOMATIC_DISCOVERY_RANGE"] == "LOCALHOST"
 
 
 def test_library_check_case_is_what_the_ros_comparison_uses():

@@ -143,7 +143,8 @@ def test_every_shipped_config_file_is_exercised():
     covered = set(VEHICLES + SCENARIOS + CASES + ROS_CONFIGS + MANEUVERS + QUALITIES + shipped("turbulence")
                   + shipped("linear_decks", "*.deck") + shipped("linear_interfaces")
                   + shipped("campaigns")      # each runs a batch in tests/test_campaign.py
-                  + shipped("foxglove", "*.json"))      # opened against the bags in tests/test_bag_readers.py
+                  + shipped("foxglove", "*.json")       # opened against the bags in tests/test_bag_readers.py
+                  + shipped("dds", "*.xml"))            # every node's profile: tests/ros/test_loopback_sockets.py
     for path in VEHICLES:
         v = load_vehicle(path)
         covered |= {Path(f).resolve() for f in v.files} | {Path(v.source).resolve()}

@@ -6,7 +6,8 @@ A launch configuration is one standard ROS 2 parameter file with a section per n
 ``python -m hsct_sim.ros.<node>_node --ros-args --params-file FILE [-p name:=value ...]``.
 On a full ROS 2 installation ``ros2 launch hsct_sim hsct_sim.launch.py config:=FILE`` does the same.
 
-* discovery stays on loopback: ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST unless the caller set it;
+* DDS stays on loopback (:mod:`hsct_sim.ros.environment`: the shipped Fast DDS profile) unless the caller
+  chose a discovery range or a profile;
 * the dynamics node alone (a plain scenario name, or ``skip`` the others) runs until Ctrl-C, SIGTERM or
   the time-out and writes nothing; an external controller then drives it;
 * the run is complete when the controller exits 0 (it exits after ``exit_after_s``); the others
@@ -31,7 +32,7 @@ from pathlib import Path
 import yaml
 
 from ..core.config_io import config_dir
-from .environment import ros_environment
+from .environment import describe, ros_environment
 from .shutdown import block_stop_signals
 
 READY_LINE = "recorder: ready"    # hsct_sim.ros.recorder_node.READY_LINE (not imported: it needs rclpy)
@@ -201,7 +202,7 @@ class Launch:
     def run(self) -> int:
         """Start, watch until complete (controller done), failed, timed out or interrupted; stop; status."""
         self._say(f"{self.config}: starting {', '.join(self.nodes)} (ROS_DOMAIN_ID={self.env.get('ROS_DOMAIN_ID', '0')}, "
-                  f"discovery {self.env['ROS_AUTOMATIC_DISCOVERY_RANGE']})")
+                  f"{describe(self.env)})")
         t0 = time.monotonic()
         main = threading.current_thread() is threading.main_thread()
         previous = signal.signal(signal.SIGTERM, _raise_interrupt) if main else None   # SIGTERM stops the nodes too

@@ -21,6 +21,7 @@ from rosgraph_msgs.msg import Clock
 from ..recording.messages import NS_PER_S
 from ..recording.reader import read_log
 from ..recording.replay_plan import ReplayOptions, add_arguments, plan
+from . import environment
 
 _MIN_LOOP_S = 0.1
 
@@ -93,6 +94,7 @@ def main(args=None) -> int:
         return 2
     if log.stopped_at:
         print(f"hsct-sim replay: log damaged; replaying what was readable: {log.stopped_at}", file=sys.stderr)
+    environment.apply_defaults()
     rclpy.init()
     node = ReplayNode(log, options, loop=args.loop)
     print(f"replaying {len(node.schedule)} messages of {args.log} at {options.rate:g}x", flush=True)
