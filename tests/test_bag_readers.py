@@ -16,7 +16,7 @@ from hsct_sim.recording.cdr import parse_schema
 def _node_topics(scenario) -> set:
     """The topics and types the dynamics node publishes for the scenario (hsct_sim/ros/dynamics_node.py)."""
     topics = {t: T.TYPES[t] for t in (T.VEHICLE_INFO, T.TF_STATIC, T.FLIGHT_STATE, T.ACCELEROMETERS, T.ENGINES,
-                                      T.CONTROLS_APPLIED, T.MASS, T.ODOMETRY, T.TF)}
+                                      T.CONTROLS_APPLIED, T.MASS, T.ODOMETRY, T.TF, T.FIX)}
     topics.update({T.imu_topic(n): T.IMU_TYPE for n in ("cg",) + tuple(scenario.sensor_names)})
     return set(topics.items())
 
@@ -35,17 +35,20 @@ def test_library_bag_has_every_node_topic_and_reads_everywhere(run, tmp_path):  
     # The pose: odometry and /tf agree, the altitude is h in metres, the speed the Earth-relative one in m/s.
     odom, tf = msgs[T.ODOMETRY][-1], msgs[T.TF][-1].transforms[0]
     assert (tf.header.frame_id, tf.child_frame_id) == (T.ODOM, T.BASE_LINK)
-    assert tf.transform.translation.z == pytest.approx(th["h"][-1, 0] * 0.3048)
+    # odom is the tangent plane at the origin (tests/test_frames_geodetic.py): h in metres is NavSatFix's altitude.
+    assert msgs[T.FIX][-1].altitude == pytest.approx(th["h"][-1, 0] * 0.3048)
+    assert tf.transform.translation.z == pytest.approx(th["h"][-1, 0] * 0.3048, abs=5.0)
     assert odom.pose.pose.position.z == tf.transform.translation.z
     v = odom.twist.twist.linear
     speed = np.sqrt(th["v_north_fps"][-1, 0] ** 2 + th["v_east_rel_fps"][-1, 0] ** 2 + th["v_down_fps"][-1, 0] ** 2)
     assert np.sqrt(v.x ** 2 + v.y ** 2 + v.z ** 2) == pytest.approx(speed * 0.3048, rel=1e-12)
-    # Heading: base_link x in ENU is (sin psi, cos psi) cos theta (REP-103), from the quaternion.
+    # Heading: base_link x in ENU is (sin psi, cos psi) cos theta (REP-103), from the quaternion; the local axes
+    # the Euler angles refer to have turned from odom's by the arc flown over the radius (6.3 km: 1e-3 rad).
     q = odom.pose.pose.orientation
     x_east = 1 - 2 * (q.y ** 2 + q.z ** 2)
     x_north = 2 * (q.x * q.y + q.z * q.w)
     psi, theta = th["psi"][-1, 0], th["theta"][-1, 0]
-    assert (x_east, x_north) == pytest.approx((np.sin(psi) * np.cos(theta), np.cos(psi) * np.cos(theta)), abs=1e-9)
+    assert (x_east, x_north) == pytest.approx((np.sin(psi) * np.cos(theta), np.cos(psi) * np.cos(theta)), abs=1.5e-3)
     # Header stamps stay simulation time; the log times are from a real epoch (not 1970).
     assert msgs[T.FLIGHT_STATE][-1].header.stamp.sec + msgs[T.FLIGHT_STATE][-1].header.stamp.nanosec * 1e-9 == \
         pytest.approx(th.time_s[-1])

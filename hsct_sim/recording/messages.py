@@ -156,7 +156,9 @@ class StreamMessages:
         limits = []
         for k in range(n_eng):
             limits += [float(model.input_min[model.n_surfaces + k]), float(model.input_max[model.n_surfaces + k])]
-        self._consts = np.array([0.0, 0.0, float(model.earth.radius_ft)] + [float(b) for *_, b in imus] + limits)
+        earth = model.earth
+        self._consts = np.array([0.0, 0.0, float(earth.radius_ft), float(earth.e2), 0.0 if earth.curved else 1.0]
+                                + [float(b) for *_, b in imus] + limits)
         self._n_imus, self._n_engines = len(imus), n_eng
         self.streams = self._streams(imus, n_eng)
         index, factor, self.spans = [], [], []
@@ -265,6 +267,12 @@ class StreamMessages:
         floats = [leaf(f"transforms.0.transform.translation.{a}", s) for a, s in zip("xyz", rep103.POSE_SIGNALS[:3])]
         floats += [leaf(f"transforms.0.transform.rotation.{a}", s) for a, s in quat]
         streams.append(Stream(T.TF, T.TYPES[T.TF], "tf", tf, "transforms.0.header.stamp", floats))
+        # Geodetic position on the model's Earth (its sphere, or WGS-84); on a flat Earth latitude and longitude
+        # are north and east over its radius.  Truth, not a receiver: no covariance.
+        fix = {"header": _header(T.BASE_LINK), "status": {"status": 0, "service": 1}, "position_covariance_type": 0}
+        floats = [leaf("latitude", "x.lat", factor=np.degrees(1.0)), leaf("longitude", "x.lon", factor=np.degrees(1.0)),
+                  leaf("altitude", "x.h", factor=FT_M)]
+        streams.append(Stream(T.FIX, T.TYPES[T.FIX], "fix", fix, "header.stamp", floats))
         return streams
 
     def columns(self, rows) -> list:
@@ -284,11 +292,17 @@ def _is_array(stream, path) -> bool:
     return isinstance(stream.template.get(path), list)
 
 
-def static_transforms(sensor_names, sensor_offsets_ft) -> list:
-    """[(parent, child, translation m, quaternion)]: odom -> odom_ned, base_link -> base_link_frd and
-    base_link -> <sensor>_imu_link (at the sensor, parallel to base_link)."""
-    items = [(T.ODOM, T.ODOM_NED, (0.0, 0.0, 0.0), rep103.Q_ENU_TO_NED),
-             (T.BASE_LINK, T.BODY_FRAME, (0.0, 0.0, 0.0), rep103.Q_FLU_TO_FRD)]
+def static_transforms(sensor_names, sensor_offsets_ft, earth=None, origin=(0.0, 0.0)) -> list:
+    """[(parent, child, translation m, quaternion)]: REP-105's earth -> map (ECEF to the ENU plane at ``origin``,
+    (lat0, lon0) rad, on ``earth``; not on a flat Earth) and map -> odom (the identity), odom -> odom_ned,
+    base_link -> base_link_frd and base_link -> <sensor>_imu_link (at the sensor, parallel to base_link)."""
+    items = []
+    if earth is not None and earth.curved:
+        pos, q = rep103.earth_to_map(origin[0], origin[1], earth.radius_ft, earth.e2)
+        items.append((T.EARTH, T.MAP, pos, q))
+    items += [(T.MAP, T.ODOM, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0)),
+              (T.ODOM, T.ODOM_NED, (0.0, 0.0, 0.0), rep103.Q_ENU_TO_NED),
+              (T.BASE_LINK, T.BODY_FRAME, (0.0, 0.0, 0.0), rep103.Q_FLU_TO_FRD)]
     items += [(T.BASE_LINK, T.imu_frame(n), rep103.sensor_offset_flu_m(off), (0.0, 0.0, 0.0, 1.0))
               for n, off in zip(sensor_names, sensor_offsets_ft)]
     return items
@@ -353,7 +367,8 @@ def time_history_tables(th, scenario, aircraft: int = 0, clock: bool = False, co
     static = {"transforms": [{"header": _header(parent), "child_frame_id": child,
                               "transform": {"translation": dict(zip("xyz", map(float, pos))),
                                             "rotation": dict(zip("xyzw", map(float, q)))}}
-                             for parent, child, pos, q in static_transforms(sensors, model.sensor_offsets_ft)]}
+                             for parent, child, pos, q in static_transforms(
+                                 sensors, model.sensor_offsets_ft, model.earth, (x[0, S.LAT], x[0, S.LON]) if n else (0, 0))]}
     tables.append(TopicTable(T.TF_STATIC, T.TYPES[T.TF_STATIC], static, {}, ns[:1]))
 
     program = StreamMessages(model, sensors)

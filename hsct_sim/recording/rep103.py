@@ -2,14 +2,20 @@
 
 Aerospace frames (hsct_msgs, English units):
   NED  local North-East-Down axes;   FRD  body Forward-Right-Down axes.
-ROS frames (standard messages, SI units):
-  ``odom``       ENU (x east, y north, z up), origin at the initial latitude/longitude at sea level;
+ROS frames (standard messages, SI units; REP-105's chain earth -> map -> odom -> base_link):
+  ``earth``      ECEF (x to latitude 0 longitude 0, z to the north pole), on the model's Earth (a sphere of
+                 its radius, or the WGS-84 ellipsoid);
+  ``map``        ENU local tangent plane: origin on the surface (h = 0) below the run's initial latitude and
+                 longitude, axes east, north, up there; a true Cartesian frame, fixed to the Earth;
+  ``odom``       the same as ``map`` (a simulation's pose does not drift), so map -> odom is the identity;
   ``base_link``  FLU (x forward, y left, z up) at the CG.
 The NED and FRD views are published as their own TF frames (``odom_ned``, ``base_link_frd``);
 nothing is converted without its frame saying so.
 
-Position in ``odom`` uses a local tangent plane at the origin:
-east = (lon - lon0) R cos(lat0), north = (lat - lat0) R, up = h (R: the model's Earth radius).
+Position in ``odom``: the aircraft's ECEF position minus the origin's, in the origin's ENU axes (the
+geodetic-to-ENU of pymap3d's ``geodetic2enu``, on the same Earth): the pose is consistent with the twist
+(the body velocity, rotated to odom by the published attitude, integrates to the pose).  The attitude is
+base_link's relative to the odom axes, so it includes the turn of the local vertical away from the origin.
 Quaternions are (x, y, z, w) as geometry_msgs has them.
 """
 from __future__ import annotations
@@ -50,26 +56,8 @@ def r_enu_from_flu(phi, theta, psi) -> np.ndarray:
 
 
 def quaternion_from_matrix(m) -> tuple:
-    """Unit quaternion (x, y, z, w), w >= 0, of a rotation matrix (Shepperd's method)."""
-    m = np.asarray(m, dtype=float)
-    tr = m[0, 0] + m[1, 1] + m[2, 2]
-    if tr > 0.0:
-        s = 2.0 * np.sqrt(tr + 1.0)
-        w, x, y, z = 0.25 * s, (m[2, 1] - m[1, 2]) / s, (m[0, 2] - m[2, 0]) / s, (m[1, 0] - m[0, 1]) / s
-    elif m[0, 0] > m[1, 1] and m[0, 0] > m[2, 2]:
-        s = 2.0 * np.sqrt(1.0 + m[0, 0] - m[1, 1] - m[2, 2])
-        w, x, y, z = (m[2, 1] - m[1, 2]) / s, 0.25 * s, (m[0, 1] + m[1, 0]) / s, (m[0, 2] + m[2, 0]) / s
-    elif m[1, 1] > m[2, 2]:
-        s = 2.0 * np.sqrt(1.0 + m[1, 1] - m[0, 0] - m[2, 2])
-        w, x, y, z = (m[0, 2] - m[2, 0]) / s, (m[0, 1] + m[1, 0]) / s, 0.25 * s, (m[1, 2] + m[2, 1]) / s
-    else:
-        s = 2.0 * np.sqrt(1.0 + m[2, 2] - m[0, 0] - m[1, 1])
-        w, x, y, z = (m[1, 0] - m[0, 1]) / s, (m[0, 2] + m[2, 0]) / s, (m[1, 2] + m[2, 1]) / s, 0.25 * s
-    q = np.array([x, y, z, w])
-    q /= np.linalg.norm(q)
-    if q[3] < 0:
-        q = -q
-    return tuple(float(c) for c in q)
+    """Unit quaternion (x, y, z, w), w >= 0, of a rotation matrix (:func:`quaternion_parts`)."""
+    return tuple(float(c) for c in quaternion_parts(np.asarray(m, dtype=float)))
 
 
 def matrix_from_quaternion(q) -> np.ndarray:
@@ -118,12 +106,69 @@ def q_enu_from_flu(phi, theta, psi) -> np.ndarray:
 
 
 @register_jitable
-def odom_position_m(lat, lon, h_ft, lat0, lon0, radius_ft) -> tuple:
-    """(east, north, up) in metres of the aircraft in ``odom`` (local tangent plane, see module docstring);
-    floats of floats, arrays of arrays."""
-    east = (lon - lon0) * radius_ft * np.cos(lat0)
-    north = (lat - lat0) * radius_ft
-    return east * FT_M, north * FT_M, h_ft * FT_M
+def ecef_ft(lat, lon, h_ft, a_ft, e2) -> tuple:
+    """Earth-centred Earth-fixed (x, y, z), ft, of geodetic latitude, longitude (rad) and height (ft) on the
+    ellipsoid of semi-major axis ``a_ft`` and first eccentricity squared ``e2`` (0: the sphere of radius a)."""
+    n = a_ft / np.sqrt(1.0 - e2 * np.sin(lat) ** 2)
+    c = (n + h_ft) * np.cos(lat)
+    return c * np.cos(lon), c * np.sin(lon), (n * (1.0 - e2) + h_ft) * np.sin(lat)
+
+
+@register_jitable
+def enu_axes_in_ecef(lat, lon) -> tuple:
+    """The east, north and up unit vectors at geodetic (lat, lon) (rad), each (x, y, z) in ECEF."""
+    sf, cf, sl, cl = np.sin(lat), np.cos(lat), np.sin(lon), np.cos(lon)
+    return (-sl, cl, 0.0 * sl), (-sf * cl, -sf * sl, cf), (cf * cl, cf * sl, sf)
+
+
+@register_jitable
+def odom_position_m(lat, lon, h_ft, lat0, lon0, a_ft, e2) -> tuple:
+    """(east, north, up) in metres of the aircraft in ``odom`` (ENU at (lat0, lon0, h = 0), see the module
+    docstring); floats of floats, arrays of arrays."""
+    x, y, z = ecef_ft(lat, lon, h_ft, a_ft, e2)
+    x0, y0, z0 = ecef_ft(lat0, lon0, 0.0 * lat0, a_ft, e2)
+    dx, dy, dz = x - x0, y - y0, z - z0
+    e, n, u = enu_axes_in_ecef(lat0, lon0)
+    return ((e[0] * dx + e[1] * dy + e[2] * dz) * FT_M, (n[0] * dx + n[1] * dy + n[2] * dz) * FT_M,
+            (u[0] * dx + u[1] * dy + u[2] * dz) * FT_M)
+
+
+@register_jitable
+def r_odom_from_local_into(lat, lon, lat0, lon0, out) -> None:
+    """Direction cosines (3, 3) mapping the local ENU axes at (lat, lon) to the odom axes (ENU at (lat0, lon0))."""
+    local = enu_axes_in_ecef(lat, lon)
+    origin = enu_axes_in_ecef(lat0, lon0)
+    for i in range(3):
+        for j in range(3):
+            out[i, j] = origin[i][0] * local[j][0] + origin[i][1] * local[j][1] + origin[i][2] * local[j][2]
+
+
+@register_jitable
+def quaternion_parts(m) -> tuple:
+    """(x, y, z, w), w >= 0, of a rotation matrix (Shepperd's method; also in compiled code)."""
+    tr = m[0, 0] + m[1, 1] + m[2, 2]
+    if tr > 0.0:
+        s = 2.0 * np.sqrt(tr + 1.0)
+        w, x, y, z = 0.25 * s, (m[2, 1] - m[1, 2]) / s, (m[0, 2] - m[2, 0]) / s, (m[1, 0] - m[0, 1]) / s
+    elif m[0, 0] > m[1, 1] and m[0, 0] > m[2, 2]:
+        s = 2.0 * np.sqrt(1.0 + m[0, 0] - m[1, 1] - m[2, 2])
+        w, x, y, z = (m[2, 1] - m[1, 2]) / s, 0.25 * s, (m[0, 1] + m[1, 0]) / s, (m[0, 2] + m[2, 0]) / s
+    elif m[1, 1] > m[2, 2]:
+        s = 2.0 * np.sqrt(1.0 + m[1, 1] - m[0, 0] - m[2, 2])
+        w, x, y, z = (m[0, 2] - m[2, 0]) / s, (m[0, 1] + m[1, 0]) / s, 0.25 * s, (m[1, 2] + m[2, 1]) / s
+    else:
+        s = 2.0 * np.sqrt(1.0 + m[2, 2] - m[0, 0] - m[1, 1])
+        w, x, y, z = (m[1, 0] - m[0, 1]) / s, (m[0, 2] + m[2, 0]) / s, (m[1, 2] + m[2, 1]) / s, 0.25 * s
+    norm = np.sqrt(x * x + y * y + z * z + w * w)
+    sign = 1.0 if w >= 0.0 else -1.0
+    return sign * x / norm, sign * y / norm, sign * z / norm, sign * w / norm
+
+
+def earth_to_map(lat0, lon0, a_ft, e2) -> tuple:
+    """(translation m, quaternion (x, y, z, w)) of ``map`` in ``earth``: the origin's ECEF position and ENU axes."""
+    pos = tuple(float(c * FT_M) for c in ecef_ft(lat0, lon0, 0.0, a_ft, e2))
+    m = np.array(enu_axes_in_ecef(lat0, lon0), dtype=float).T     # columns: east, north, up in ECEF
+    return pos, tuple(float(c) for c in quaternion_parts(m))
 
 
 @register_jitable
@@ -155,29 +200,46 @@ POSE_SIGNALS = ("odom_east_m", "odom_north_m", "odom_up_m", "q_x", "q_y", "q_z",
                 "v_flu_x_mps", "v_flu_y_mps", "v_flu_z_mps")
 # Where stream_signals finds its inputs in a row (the indices ``at`` holds, in this order) and its constants.
 (AT_LAT, AT_LON, AT_H, AT_PHI, AT_THETA, AT_PSI, AT_V_NORTH, AT_V_EAST_REL, AT_V_DOWN, AT_GRAVITY, AT_IMUS) = range(11)
-C_LAT0, C_LON0, C_RADIUS, C_IMUS = range(4)
+C_LAT0, C_LON0, C_RADIUS, C_E2, C_FLAT, C_IMUS = range(6)
 
 
 @kernel("void(float64[:, :], int64[:], float64[:], int64, int64, int64)")
 def stream_signals(rows, at, consts, n_imus, n_engines, first):
     """The ROS views of each row of signals, into the row from column ``first`` on (:data:`POSE_SIGNALS`, then
     each IMU's specific force, FLU m/s^2, then each engine's command): base_link's position in odom
-    (:func:`odom_position_m`) and attitude (:func:`q_enu_from_flu_parts`), its Earth-relative velocity in FLU
+    (:func:`odom_position_m`) and attitude relative to the odom axes, its Earth-relative velocity in FLU
     (T_BV of eq. [RH 2.2] applied to the NED velocity), the IMUs' specific force
     (:func:`specific_force_flu_mps2`), each engine's command (its input within its limits).
 
     ``at`` (int64): the columns of the inputs (``AT_*``; then nx, ny, nz of each IMU, then each engine input);
-    ``consts``: the odom origin (lat0, lon0 rad) and Earth radius (ft) (``C_*``), then each IMU's 1 if its n_z
+    ``consts``: the odom origin (lat0, lon0 rad), the Earth's semi-major axis (ft), first eccentricity squared,
+    1 for a flat Earth (latitude and longitude are north and east over the radius: odom is those distances,
+    its axes the local ones) (``C_*``), then each IMU's 1 if its n_z
     has the 1 g bias removed, then each engine input's (min, max).
     """
     tbv = np.empty((3, 3))
+    rel = np.empty((3, 3))
+    att = np.empty((3, 3))
     for i in range(rows.shape[0]):
         r = rows[i]
         lat, lon, h = r[at[AT_LAT]], r[at[AT_LON]], r[at[AT_H]]
         phi, theta, psi = r[at[AT_PHI]], r[at[AT_THETA]], r[at[AT_PSI]]
-        e, n, u = odom_position_m(lat, lon, h, consts[C_LAT0], consts[C_LON0], consts[C_RADIUS])
-        qx, qy, qz, qw = q_enu_from_flu_parts(phi, theta, psi)
+        lat0, lon0 = consts[C_LAT0], consts[C_LON0]
         t_bv_into(phi, theta, psi, tbv)
+        if consts[C_FLAT] != 0.0:
+            e, n, u = ((lon - lon0) * consts[C_RADIUS] * FT_M, (lat - lat0) * consts[C_RADIUS] * FT_M, h * FT_M)
+            rel[:, :] = 0.0
+            rel[0, 0] = rel[1, 1] = rel[2, 2] = 1.0
+        else:
+            e, n, u = odom_position_m(lat, lon, h, lat0, lon0, consts[C_RADIUS], consts[C_E2])
+            r_odom_from_local_into(lat, lon, lat0, lon0, rel)
+        # odom from FLU = (odom from local ENU) (ENU from NED) T_BV^T (FRD from FLU), written out: ENU from NED
+        # swaps the first two rows and negates the third, FRD from FLU negates the last two columns.
+        for a in range(3):
+            for b in range(3):
+                sb = 1.0 if b == 0 else -1.0
+                att[a, b] = sb * (rel[a, 0] * tbv[b, 1] + rel[a, 1] * tbv[b, 0] - rel[a, 2] * tbv[b, 2])
+        qx, qy, qz, qw = quaternion_parts(att)
         vn, ve, vd = r[at[AT_V_NORTH]], r[at[AT_V_EAST_REL]], r[at[AT_V_DOWN]]
         v_frd = np.empty(3)
         for k in range(3):

@@ -18,6 +18,7 @@ CLOCK = "/clock"
 ODOMETRY = "/hsct/odometry"
 TF = "/tf"
 TF_STATIC = "/tf_static"
+FIX = "/hsct/fix"                                # geodetic position (sensor_msgs/NavSatFix), the model's Earth
 IMU_PREFIX = "/hsct/imu/"                        # + "cg" or a sensor's name
 
 
@@ -40,14 +41,16 @@ TYPES = {
     ODOMETRY: "nav_msgs/msg/Odometry",
     TF: "tf2_msgs/msg/TFMessage",
     TF_STATIC: "tf2_msgs/msg/TFMessage",
+    FIX: "sensor_msgs/msg/NavSatFix",
 }
 IMU_TYPE = "sensor_msgs/msg/Imu"
 
 # Topics published once and kept for late joiners (transient-local durability in the QoS we record).
 LATCHED = frozenset({VEHICLE_INFO, TF_STATIC})
 
-# REP-103/105 frames (hsct_sim.recording.rep103): odom ENU, odom_ned NED, base_link FLU at the CG.
-ODOM, ODOM_NED, BASE_LINK = "odom", "odom_ned", "base_link"
+# REP-103/105 frames (hsct_sim.recording.rep103): earth ECEF, map and odom ENU at the run's origin, odom_ned NED,
+# base_link FLU at the CG.
+EARTH, MAP, ODOM, ODOM_NED, BASE_LINK = "earth", "map", "odom", "odom_ned", "base_link"
 
 
 def imu_frame(sensor_name: str) -> str:

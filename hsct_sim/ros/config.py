@@ -22,7 +22,7 @@ import yaml
 from ..core.config_io import config_dir
 from ..sim.scenario import Scenario, load_scenario
 
-TOPICS = ("clock", "state", "accelerometers", "engines", "imu", "odometry", "tf", "applied", "mass")
+TOPICS = ("clock", "state", "accelerometers", "engines", "imu", "odometry", "tf", "applied", "mass", "fix")
 # Parameters every rclpy node has; not ours to check.
 _ROS_OWN = {"use_sim_time", "start_type_description_service"}
 

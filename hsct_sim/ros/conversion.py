@@ -124,10 +124,12 @@ class MessageFactory:
         self._status_defaults = {n: fs.get(n, 0) for n in M.STATUS_FIELDS}
         self._writers = {}
         self._values = self._numbers = None
+        self.origin = (0.0, 0.0)
 
     def set_origin(self, x) -> None:
         """Origin of ``odom``: the latitude and longitude of this state, at sea level."""
         self.program.set_origin(x[S.LAT], x[S.LON])
+        self.origin = (float(x[S.LAT]), float(x[S.LON]))
 
     def load(self, t, x, u, outputs_row, gust=(0.0, 0.0, 0.0)) -> None:
         """This step's numbers: time (s, >= 0), state (n_states,), held inputs (n_inputs,), the evaluation's
@@ -197,9 +199,11 @@ class MessageFactory:
 
     # ---- standard messages (REP-103/105, SI) --------------------------------------------------------
     def static_tf(self, t) -> TFMessage:
-        """odom -> odom_ned, base_link -> base_link_frd, base_link -> <sensor>_imu_link."""
+        """earth -> map -> odom, odom -> odom_ned, base_link -> base_link_frd, base_link -> <sensor>_imu_link
+        (:func:`hsct_sim.recording.messages.static_transforms`; earth -> map at the origin of :meth:`set_origin`)."""
         out = []
-        for parent, child, pos, q in M.static_transforms(self.sensor_names, self.model.sensor_offsets_ft):
+        for parent, child, pos, q in M.static_transforms(self.sensor_names, self.model.sensor_offsets_ft,
+                                                         self.model.earth, self.origin):
             ts = stamped(TransformStamped(), t, parent)
             ts.child_frame_id = child
             ts.transform.translation.x, ts.transform.translation.y, ts.transform.translation.z = (float(c) for c in pos)

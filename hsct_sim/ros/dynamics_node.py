@@ -10,7 +10,7 @@ Topics (relative to the node namespace, default ``/hsct``)::
              accelerometers (hsct_msgs/Accelerometers)    engines (hsct_msgs/EngineState)
              imu/cg, imu/<sensor> (sensor_msgs/Imu)       odometry (nav_msgs/Odometry)
              /tf, /tf_static (tf2_msgs/TFMessage)          controls/applied (hsct_msgs/NamedInputs)
-             mass (geometry_msgs/InertiaStamped: mass, CG, inertia now, SI)
+             mass (geometry_msgs/InertiaStamped: mass, CG, inertia now, SI)   fix (sensor_msgs/NavSatFix)
              vehicle_info (hsct_msgs/VehicleInfo, transient local)
   subscribes controls/surfaces (hsct_msgs/SurfaceCommand)  controls/throttle (hsct_msgs/ThrottleCommand)
              controls/named (hsct_msgs/NamedInputs)
@@ -65,7 +65,7 @@ from rclpy.executors import SingleThreadedExecutor  # noqa: E402
 from rclpy.node import Node  # noqa: E402
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy  # noqa: E402
 from rosgraph_msgs.msg import Clock  # noqa: E402
-from sensor_msgs.msg import Imu  # noqa: E402
+from sensor_msgs.msg import Imu, NavSatFix  # noqa: E402
 from std_srvs.srv import Trigger  # noqa: E402
 from tf2_msgs.msg import TFMessage  # noqa: E402
 
@@ -185,11 +185,12 @@ class DynamicsNode(ConfiguredNode):
         self.pub_tf_static = self.create_publisher(TFMessage, "/tf_static", LATCHED_QOS)
         self.pub_applied = self.create_publisher(NamedInputs, "controls/applied", qos)
         self.pub_mass = self.create_publisher(InertiaStamped, "mass", qos)
+        self.pub_fix = self.create_publisher(NavSatFix, "fix", qos)
         self.pub_info = self.create_publisher(VehicleInfo, "vehicle_info", LATCHED_QOS)
         self.pub_imu = [self.create_publisher(Imu, f"imu/{n}", qos) for n in ("cg",) + tuple(self.scenario.sensor_names)]
         by_topic = {T.CLOCK: self.pub_clock, T.FLIGHT_STATE: self.pub_state, T.ACCELEROMETERS: self.pub_accel,
                     T.ENGINES: self.pub_engines, T.ODOMETRY: self.pub_odom, T.TF: self.pub_tf,
-                    T.CONTROLS_APPLIED: self.pub_applied, T.MASS: self.pub_mass}
+                    T.CONTROLS_APPLIED: self.pub_applied, T.MASS: self.pub_mass, T.FIX: self.pub_fix}
         by_topic.update((T.imu_topic(n), pub) for n, pub in zip(("cg",) + tuple(self.scenario.sensor_names), self.pub_imu))
         # (publish-rate name, MessageFactory stream, publisher) of each streamed topic, in publishing order.
         self._streams = [(st.rate, i, by_topic[st.topic]) for i, st in enumerate(self.factory.streams)]
