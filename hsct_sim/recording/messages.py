@@ -364,11 +364,12 @@ def time_history_tables(th, scenario, aircraft: int = 0, clock: bool = False, co
         "turbulence_seed": int(scenario.turbulence_seed), "lockstep": False,
     }
     tables.append(TopicTable(T.VEHICLE_INFO, T.TYPES[T.VEHICLE_INFO], info, {}, ns[:1]))
+    origin = (x[0, S.LAT], x[0, S.LON]) if n else (0.0, 0.0)
     static = {"transforms": [{"header": _header(parent), "child_frame_id": child,
                               "transform": {"translation": dict(zip("xyz", map(float, pos))),
                                             "rotation": dict(zip("xyzw", map(float, q)))}}
-                             for parent, child, pos, q in static_transforms(
-                                 sensors, model.sensor_offsets_ft, model.earth, (x[0, S.LAT], x[0, S.LON]) if n else (0, 0))]}
+                             for parent, child, pos, q in static_transforms(sensors, model.sensor_offsets_ft,
+                                                                            model.earth, origin)]}
     tables.append(TopicTable(T.TF_STATIC, T.TYPES[T.TF_STATIC], static, {}, ns[:1]))
 
     program = StreamMessages(model, sensors)

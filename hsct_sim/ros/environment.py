@@ -27,7 +27,8 @@ LOOPBACK_RANGE = "SYSTEM_DEFAULT"
 
 def loopback_profile() -> str:
     """Path of the shipped loopback-only Fast DDS profile."""
-    from ..core.config_io import config_dir     # here: the nodes call apply_defaults before numpy is imported
+    # Imported here: the nodes call apply_defaults before numpy is imported.
+    from ..core.config_io import config_dir
     return str(config_dir() / "dds" / "fastdds_loopback.xml")
 
 
