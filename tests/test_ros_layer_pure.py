@@ -229,3 +229,13 @@ def test_declared_parameters_are_the_configuration():
         DynamicsConfig.from_params({"lockstep_timeout": 1.0})
     assert {prefix for prefix, _, _ in PREFIXED} == {"trim.targets.", "trim.fixed_inputs.", "trim.limits.",
                                                      "trim.tolerance.", "sensors."}
+
+
+def test_shipped_launch_configurations_put_the_controller_on_sim_time():
+    """Issue 25: the nodes' own clocks ran on wall time while every stamp is sim time.  The controller follows
+    /clock; the dynamics node owns /clock (its pacing is wall time) and the recorder logs receive times."""
+    from hsct_sim.ros.launcher import launch_configs
+    for name in launch_configs():
+        sections = node_sections(resolve(name))
+        assert sections["controller"].get("use_sim_time") is True, name
+        assert not sections["dynamics"].get("use_sim_time") and not sections.get("recorder", {}).get("use_sim_time")

@@ -10,6 +10,7 @@
     stop_at_s: 20.0
 /hsct/controller:
   ros__parameters:
+    use_sim_time: true             # its clock follows /clock (the dynamics node owns it; the recorder logs receive time)
     trim.option: straight_level
     trim.targets.mach: 2.4
     trim.targets.h_ft: 57794.0

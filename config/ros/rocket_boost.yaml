@@ -18,6 +18,7 @@
     stop_at_s: 40.0                # the scenario's duration (burnout is at about 24 s); the node pauses there
 /hsct/controller:
   ros__parameters:
+    use_sim_time: true             # its clock follows /clock (the dynamics node owns it; the recorder logs receive time)
     trim.option: none              # a launch, not a trim: the scenario's own initial state
     maneuver_file: scenarios/rocket_boost.yaml
     exit_after_s: 40.0

@@ -12,6 +12,7 @@
     stop_at_s: 60.0
 /hsct/controller:
   ros__parameters:
+    use_sim_time: true             # its clock follows /clock (the dynamics node owns it; the recorder logs receive time)
     trim.option: none
     maneuver_file: ""              # no scripted maneuver: regulation only
     loops.pitch_damper: true

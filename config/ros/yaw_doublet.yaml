@@ -15,6 +15,7 @@
     stop_at_s: 20.0                # the scenario's duration; the node pauses there
 /hsct/controller:
   ros__parameters:
+    use_sim_time: true             # its clock follows /clock (the dynamics node owns it; the recorder logs receive time)
     trim.option: none              # the check case starts from the report's given state, not a new trim
     maneuver_file: scenarios/yaw_doublet.yaml
     exit_after_s: 20.0

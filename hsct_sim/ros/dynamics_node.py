@@ -31,7 +31,8 @@ Lockstep (``lockstep: true``), the contract a controller relies on (also in Surf
   odometry, tf, mass), computed with the inputs held from the step before, and only then waits;
 * the command for the step starting at t carries ``header.stamp`` = t (within half a step); the
   step goes ahead when the surface and (for a powered vehicle) throttle commands for t are in,
-  or after ``lockstep_timeout_s`` of wall time with the held ones (counted, warned);
+  or after ``lockstep_timeout_s`` of wall time with the held ones (counted, warned); before the first
+  command since the start or a reset it waits without a time-out (no step before a controller is there);
 * ``controls/applied`` stamped t is then published: the inputs integrated from t to t + dt;
 * a command stamped for a later step (early) is rejected whole, a command stamped for an earlier
   step (late) is applied to the held inputs but does not release the step; both are counted in
@@ -86,6 +87,7 @@ LATCHED_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1, reliability=R
                          durability=DurabilityPolicy.TRANSIENT_LOCAL)
 MAX_STEPS_PER_CALL = 100_000
 LAG_RESYNC_S = 0.25             # real time: a step later than this re-anchors the pacing (no catch-up burst)
+HELD_REPUBLISH_S = 0.5         # wall s: a paused node, or one waiting for its first lockstep commands, repeats its state
 
 
 class _Group:
@@ -169,6 +171,7 @@ class DynamicsNode(ConfiguredNode):
         self._published_k = -1
         self._post_pending = False
         self._waiting_logged = False
+        self._held_publish_wall = time.monotonic()
         self._rtf_window = collections.deque(maxlen=400)
         self._measured_rtf = 0.0
         self._resync = True
@@ -300,7 +303,7 @@ class DynamicsNode(ConfiguredNode):
                     self.get_logger().info(self.status_message)
                 if self.paused:
                     now = time.monotonic()
-                    if now - last_idle_publish > 0.5:      # observers see 'paused' and the held state
+                    if now - last_idle_publish > HELD_REPUBLISH_S:      # observers see 'paused' and the held state
                         self._publish(force=True)
                         last_idle_publish = now
                     self._resync = True
@@ -355,19 +358,31 @@ class DynamicsNode(ConfiguredNode):
         return True
 
     def _lockstep_wait(self) -> bool:
-        """Wait a little for this step's commands; True: go ahead (ready, or timed out)."""
+        """Wait a little for this step's commands; True: go ahead (ready, or timed out).
+
+        Until the first command since the start or a reset no step is taken however long it takes (no
+        controller yet: stepping on would fly a run nobody commands, and the controller's reset would then
+        send /clock back); from then on a step waits at most ``lockstep_timeout_s``.
+        """
         now = time.monotonic()
-        if not self._waiting_logged and self.surfaces.stamp < 0 and self.throttle.stamp < 0:
+        first = self.surfaces.stamp < 0 and self.throttle.stamp < 0
+        if first and not self._waiting_logged:
             self._waiting_logged = True
             self.get_logger().info(f"lockstep: waiting for the first commands, stamped t = {self.engine.t:.3f} s "
-                                   f"(at most lockstep_timeout_s = {self.cfg.lockstep_timeout_s:g} s a step)")
-        if now < self._lockstep_deadline:
-            self._cv.wait(min(0.05, self._lockstep_deadline - now))
+                                   f"(no step before they come; then at most lockstep_timeout_s = "
+                                   f"{self.cfg.lockstep_timeout_s:g} s a step)")
+        if first and now - self._held_publish_wall > HELD_REPUBLISH_S:
+            self._publish(force=True, part="pre")     # a controller that joins late still sees the state to answer
+            self._held_publish_wall = now
+        if first or now < self._lockstep_deadline:
+            self._cv.wait(0.05 if first else min(0.05, self._lockstep_deadline - now))
             return self._commands_ready()
         self.lockstep_timeouts += 1
-        self._warn("timeout", f"lockstep: no command for t = {self.engine.t:.3f} s within "
-                              f"{self.cfg.lockstep_timeout_s:g} s; holding the last commands "
-                              f"({self.lockstep_timeouts} time-outs so far)")
+        n = self.lockstep_timeouts
+        if n & (n - 1) == 0:         # the 1st, 2nd, 4th, 8th, ...: a controller gone quiet does not flood the log
+            self.get_logger().warning(f"lockstep: no command for t = {self.engine.t:.3f} s within "
+                                      f"{self.cfg.lockstep_timeout_s:g} s; holding the last commands "
+                                      f"({n} time-outs so far; next warning at {2 * n})")
         return True
 
     def _commands_ready(self) -> bool:
@@ -593,6 +608,7 @@ class DynamicsNode(ConfiguredNode):
             self.paused = bool(pause)
             self.status_message = ""
             self._published_k = -1
+            self._waiting_logged = False
             self._resync = True
             self._rtf_window.clear()
             self._publish_latched()

@@ -201,6 +201,9 @@ class RecorderNode(ConfiguredNode):
             # case's state read back as two runs).  A topic's log times never go back.
             received = max(info["received_timestamp"] or time.time_ns(), held[1] if held is not None else 0)
             sample = sample_key(data, offset)
+            if held is not None and sample is not None and held[0] == sample:
+                received = held[1]      # a repeat (a paused node's): the sample keeps the time it first came
+
             if held is not None and (sample is None or held[0] != sample):
                 out.append((topic, msgtype, held[3], held[1]))
             held = (sample, received, msgtype, data)

@@ -33,8 +33,11 @@ def test_lockstep_contract(nodes, client):
     states = client.subscribe(FlightState, "state", keep=2000)
     accels = client.subscribe(Accelerometers, "accelerometers", keep=2000)
     named = client.node.create_publisher(NamedInputs, "controls/named", 10)
-    # Nobody commands: the first step waits lockstep_timeout_s, says so, then goes on with the held inputs.
-    client.wait_for(lambda: states and states[-1].lockstep_timeouts >= 2, 30, "lockstep time-outs without a controller")
+    # Nobody commands: the first step waits, says so, and never times out into steps (issue 25: a run used to
+    # fly on before its controller was up, then the controller's reset sent /clock back to 0).
+    client.wait_for(lambda: states, 30, "the state at t = 0")
+    client.spin(10 * 0.3)
+    assert states[-1].sim_time_s == 0.0 and states[-1].lockstep_timeouts == 0
     assert "waiting for the first commands" in nodes.log(proc)
     # From here a long time-out: every step waits for its command (the parameter may change while running).
     r = client.call(SetParameters, "/hsct/dynamics/set_parameters", SetParameters.Request(parameters=[Parameter(
@@ -44,7 +47,8 @@ def test_lockstep_contract(nodes, client):
     client.wait_for(lambda: states and states[-1].epoch == res.epoch, 10, "the state at t = 0 after the reset")
     client.spin(0.5)
     s0 = [s for s in states if s.epoch == res.epoch]
-    assert len(s0) == 1 and s0[0].sim_time_s == 0.0               # it waits at t = 0 ...
+    # it waits at t = 0 (repeating the state twice a second, for a controller that joins late) ...
+    assert s0 and all(s.sim_time_s == 0.0 and s.header.stamp == s0[0].header.stamp for s in s0)
     a0 = [a for a in accels if a.header.stamp == s0[0].header.stamp]
     assert a0, "accelerometers for t = 0 come before the command for t = 0 (feed back nz within the step)"
     names = ["DRUD1", "PLA1"]
@@ -72,3 +76,12 @@ def test_lockstep_contract(nodes, client):
     assert states[-1].sim_time_s == pytest.approx(11 * dt) and states[-1].commands_late == late + 1
     assert states[-1].lockstep_timeouts == s0[0].lockstep_timeouts
     assert 0.0 <= states[-1].surfaces_age_s <= dt + 1e-9           # simulation time since the last command
+    # Once commanded, a controller gone quiet times the steps out; the warning thins out (1st, 2nd, 4th, ...).
+    r = client.call(SetParameters, "/hsct/dynamics/set_parameters", SetParameters.Request(parameters=[Parameter(
+        name="lockstep_timeout_s", value=ParameterValue(type=ParameterType.PARAMETER_DOUBLE, double_value=0.02))]))
+    assert r.results[0].successful
+    named.publish(NamedInputs(header=states[-1].header, names=names, values_deg=u0))   # ends the 60 s wait
+    client.wait_for(lambda: states[-1].lockstep_timeouts >= 40, 60, "lockstep time-outs once the commands stop")
+    n = states[-1].lockstep_timeouts
+    warnings = nodes.log(proc).count("within 0.02 s; holding the last commands")
+    assert 5 <= warnings <= n.bit_length() + 1, (warnings, n)
