@@ -42,7 +42,7 @@ from hsct_sim.recording import read_log  # noqa: E402
 from hsct_sim.recording.cdr import layout, parse_schema  # noqa: E402
 from hsct_sim.recording.messages import time_history_tables  # noqa: E402
 from hsct_sim.recording.msgdefs import schema_text  # noqa: E402
-from hsct_sim.ros.dynamics_node import LATCHED_QOS, STREAM_QOS  # noqa: E402
+from hsct_sim.ros.qos import LATCHED_QOS, STREAM_QOS  # noqa: E402
 from hsct_sim.ros.replay_node import message_class  # noqa: E402
 from hsct_sim.sim.scenario import load_scenario, run_scenario  # noqa: E402
 

@@ -174,7 +174,6 @@ def test_launcher_configuration_and_environment(tmp_path, monkeypatch):
     assert set(sections) == {"dynamics", "controller", "recorder"}
     assert sections["dynamics"]["lockstep"] is True
     assert set(node_sections(resolve("supersonic_cruise"))) == {"dynamics"}   # a plain scenario: the node alone
-    assert set(node_sections(resolve("supersonic_cruise", record=True))) == {"dynamics", "recorder"}
     with pytest.raises(LaunchError, match="no launch configuration"):
         resolve("no_such_thing")
     bad = tmp_path / "bad.yaml"

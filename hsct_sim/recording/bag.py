@@ -12,6 +12,8 @@ from pathlib import Path
 
 import yaml
 
+from . import topics as T
+
 # libyaml's emitter when present: metadata.yaml is rewritten at every flush
 _Dumper = getattr(yaml, "CSafeDumper", yaml.SafeDumper)
 
@@ -51,21 +53,31 @@ def find_mcap(path) -> Path:
     return p
 
 
-def qos_profile(latched: bool) -> dict:
-    return {"history": "keep_last", "depth": 1 if latched else 10, "reliability": "reliable",
-            "durability": "transient_local" if latched else "volatile", "deadline": dict(_INFINITE),
-            "lifespan": dict(_INFINITE), "liveliness": "automatic", "liveliness_lease_duration": dict(_INFINITE),
+def qos_profile(kind: str) -> dict:
+    """rosbag2's offered QoS profile of a topic of the nodes' :data:`~hsct_sim.recording.topics.QOS` kind."""
+    q = T.QOS[kind]
+    return {"history": q["history"], "depth": q["depth"], "reliability": q["reliability"],
+            "durability": q["durability"], "deadline": dict(_INFINITE), "lifespan": dict(_INFINITE),
+            "liveliness": "automatic", "liveliness_lease_duration": dict(_INFINITE),
             "avoid_ros_namespace_conventions": False}
 
 
+def qos_yaml(profiles) -> str:
+    """The offered_qos_profiles text rosbag2 puts in an MCAP channel's metadata, of a list of profiles
+    (one per publisher, rosbag2's layout) or of a :data:`~hsct_sim.recording.topics.QOS` kind."""
+    if isinstance(profiles, str):
+        return _kind_yaml(profiles)
+    return yaml.dump(list(profiles), Dumper=_Dumper, sort_keys=False, default_flow_style=False).rstrip("\n")
+
+
 @lru_cache(maxsize=None)
-def qos_yaml(latched: bool) -> str:
-    """The offered_qos_profiles text rosbag2 puts in an MCAP channel's metadata."""
-    return yaml.dump([qos_profile(latched)], Dumper=_Dumper, sort_keys=False, default_flow_style=False).rstrip("\n")
+def _kind_yaml(kind: str) -> str:
+    return qos_yaml([qos_profile(kind)])
 
 
 def metadata_yaml(mcap_name: str, topics: list, start_ns: int, end_ns: int, custom: dict | None = None) -> str:
-    """metadata.yaml text; ``topics`` is [(name, type, type_hash, latched, message_count)]."""
+    """metadata.yaml text; ``topics`` is [(name, type, type_hash, offered QoS profiles, message_count)], the
+    profiles a list (one per publisher) or a :data:`~hsct_sim.recording.topics.QOS` kind."""
     duration = max(0, end_ns - start_ns)
     count = sum(t[4] for t in topics)
     info = {
@@ -76,9 +88,10 @@ def metadata_yaml(mcap_name: str, topics: list, start_ns: int, end_ns: int, cust
         "message_count": int(count),
         "topics_with_message_count": [
             {"topic_metadata": {"name": name, "type": typ, "serialization_format": "cdr",
-                                "offered_qos_profiles": [qos_profile(latched)], "type_description_hash": thash},
+                                "offered_qos_profiles": [qos_profile(q)] if isinstance(q, str) else list(q),
+                                "type_description_hash": thash},
              "message_count": int(n)}
-            for name, typ, thash, latched, n in topics],
+            for name, typ, thash, q, n in topics],
         "compression_format": "",
         "compression_mode": "",        # compression is per MCAP chunk (zstd), not rosbag2 file/message compression
         "relative_file_paths": [mcap_name],

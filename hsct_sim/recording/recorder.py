@@ -24,6 +24,7 @@ from mcap.well_known import MessageEncoding, SchemaEncoding
 from mcap.writer import CompressionType, Writer
 
 from . import bag
+from . import topics as T
 from .cdr import layout, parse_schema
 from .msgdefs import full_name, schema_text, type_hash
 from .run_config import METADATA_NAME
@@ -46,6 +47,14 @@ class Recorder:
         self.on_error = on_error
         self.error: str | None = None
         self.latched = set(latched_topics)
+        #: topic -> the offered QoS profiles of its publishers, rosbag2's dicts (a recorder that saw them: the ROS
+        #: recorder node); others get their kind's profile from the topic contract (hsct_sim.recording.topics).
+        self.offered = {}
+        #: metadata.yaml's custom_data (str -> str; ``ros2 bag info`` shows it): the run's configuration, as the
+        #: MCAP metadata record has it, and what a recorder adds (the ROS recorder: the run's resets and trims,
+        #: also in an MCAP metadata record of that name at close).
+        self.custom = {str(k): str(v) for k, v in (config_metadata or {}).items()}
+        self._custom_at_open = dict(self.custom)
         self._lock = threading.RLock()
         self._schemas = {}          # type -> (schema id, parsed types)
         self._channels = {}         # topic -> [channel id, type, count]
@@ -106,9 +115,8 @@ class Recorder:
         ch = self._channels.get(topic)
         if ch is None:
             sid, _ = self._schema(msgtype)
-            latched = topic in self.latched
             cid = self._writer.register_channel(topic, MessageEncoding.CDR, sid, {
-                "offered_qos_profiles": bag.qos_yaml(latched), "topic_type_hash": type_hash(msgtype)})
+                "offered_qos_profiles": bag.qos_yaml(self._qos(topic)), "topic_type_hash": type_hash(msgtype)})
             ch = self._channels[topic] = [cid, full_name(msgtype), 0]
         elif ch[1] != full_name(msgtype):
             raise ValueError(f"topic {topic} is {ch[1]}, cannot write a {msgtype} to it")
@@ -199,12 +207,17 @@ class Recorder:
                     except OSError as exc:
                         self._fail(exc, "writing the log failed")
 
+    def _qos(self, topic: str):
+        """The offered QoS profiles of a topic, or its kind in the topic contract."""
+        if topic in self.offered:
+            return self.offered[topic]
+        return "latched" if topic in self.latched else T.qos_kind(topic)
+
     def topics(self) -> list:
-        return [(topic, typ, type_hash(typ), topic in self.latched, n)
-                for topic, (_, typ, n) in self._channels.items()]
+        return [(topic, typ, type_hash(typ), self._qos(topic), n) for topic, (_, typ, n) in self._channels.items()]
 
     def _bag_metadata_text(self) -> str:
-        return bag.metadata_yaml(self.mcap_path.name, self.topics(), self._start_ns or 0, self._end_ns)
+        return bag.metadata_yaml(self.mcap_path.name, self.topics(), self._start_ns or 0, self._end_ns, self.custom)
 
     def _write_bag_metadata(self):
         text = self._bag_metadata_text()
@@ -224,6 +237,9 @@ class Recorder:
             if self._writer is None:
                 return
             try:
+                added = {k: v for k, v in self.custom.items() if self._custom_at_open.get(k) != v}
+                for name, value in added.items():
+                    self._writer.add_metadata(name, {name: value})
                 # rosbag2's MCAP storage plugin repeats the bag's metadata.yaml inside the file at close.
                 self._writer.add_metadata(bag.ROSBAG2_RECORD, {"serialized_metadata": self._bag_metadata_text()})
                 self._writer.finish()

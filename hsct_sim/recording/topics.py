@@ -1,4 +1,5 @@
-"""Topic names and message types the dynamics node publishes (one table, shared by the nodes and the batch recorder).
+"""The topic contract: names, message types and QoS of what the nodes publish (one table, read by every node,
+the batch recorder and the bag's metadata).
 
 Names are the dynamics node's (hsct_sim/ros/dynamics_node.py, namespace /hsct), made absolute.  The
 ROS recorder does not rely on this table: it records whatever it discovers in the graph; the library
@@ -18,6 +19,7 @@ CLOCK = "/clock"
 ODOMETRY = "/hsct/odometry"
 TF = "/tf"
 TF_STATIC = "/tf_static"
+EVENTS = "/hsct/sim/events"                      # every reset and applied trim: what a replay needs (JSON text)
 FIX = "/hsct/fix"                                # geodetic position (sensor_msgs/NavSatFix), the model's Earth
 IMU_PREFIX = "/hsct/imu/"                        # + "cg" or a sensor's name
 
@@ -42,11 +44,31 @@ TYPES = {
     TF: "tf2_msgs/msg/TFMessage",
     TF_STATIC: "tf2_msgs/msg/TFMessage",
     FIX: "sensor_msgs/msg/NavSatFix",
+    EVENTS: "std_msgs/msg/String",
 }
 IMU_TYPE = "sensor_msgs/msg/Imu"
 
 # Topics published once and kept for late joiners (transient-local durability in the QoS we record).
 LATCHED = frozenset({VEHICLE_INFO, TF_STATIC})
+COMMANDS = frozenset({SURFACE_COMMAND, THROTTLE_COMMAND, NAMED_COMMAND})
+
+#: The QoS each kind of topic is published with (hsct_sim.ros.qos makes rclpy profiles of these; the bag's
+#: offered_qos_profiles say the same).  Streams keep 5000 samples: reliable delivery then loses nothing a
+#: lagging subscriber (the recorder, writing each sample) has not taken within a check case's 801 steps and more.
+QOS = {
+    "stream": {"history": "keep_last", "depth": 5000, "reliability": "reliable", "durability": "volatile"},
+    "command": {"history": "keep_last", "depth": 10, "reliability": "reliable", "durability": "volatile"},
+    "latched": {"history": "keep_last", "depth": 1, "reliability": "reliable", "durability": "transient_local"},
+    # every event of a run for a late joiner (a recorder started after a trim)
+    "events": {"history": "keep_last", "depth": 1000, "reliability": "reliable", "durability": "transient_local"},
+}
+
+
+def qos_kind(topic: str) -> str:
+    """"latched", "events", "command" or "stream": which of :data:`QOS` a topic of the nodes is published with."""
+    if topic == EVENTS:
+        return "events"
+    return "latched" if topic in LATCHED else "command" if topic in COMMANDS else "stream"
 
 # REP-103/105 frames (hsct_sim.recording.rep103): earth ECEF, map and odom ENU at the run's origin, odom_ned NED,
 # base_link FLU at the CG.

@@ -48,8 +48,8 @@ from ..core.config_io import config_dir  # noqa: E402
 from ..recording.messages import named_commands  # noqa: E402
 from . import conversion as messages  # noqa: E402
 from .config import PREFIXED, ParameterSpec  # noqa: E402
-from .dynamics_node import COMMAND_QOS, LATCHED_QOS, STREAM_QOS  # noqa: E402
-from .node_base import ConfiguredNode  # noqa: E402
+from .node_base import ConfiguredNode, usage_if_asked  # noqa: E402
+from .qos import COMMAND_QOS, LATCHED_QOS, STREAM_QOS  # noqa: E402
 
 _INF = float("inf")
 PARAMETERS = (
@@ -247,7 +247,14 @@ class ControllerNode(ConfiguredNode):
         self.destroy_node()
 
 
+USAGE = ("controller_node",
+             "The hsct_sim controller node: trims through the service (or resets), plays a scripted maneuver "
+             "and closes its loops, then exits.")
+
+
 def main(argv=None) -> int:
+    if usage_if_asked(argv, *USAGE, PARAMETERS, _TRIM_PREFIXED):
+        return 0
     environment.restore_interrupt()
     return shutdown.run_node(ControllerNode, argv, "controller node", (ControllerError, ValueError, KeyError))
 

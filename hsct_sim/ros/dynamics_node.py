@@ -46,6 +46,7 @@ Run: ``dynamics_node --ros-args --params-file config/ros/yaw_doublet.yaml``
 from __future__ import annotations
 
 import collections
+import json
 import sys
 import threading
 import time
@@ -64,9 +65,9 @@ from hsct_msgs.srv import Linearize, Reset, SetRealTimeFactor, Step, Trim  # noq
 from nav_msgs.msg import Odometry  # noqa: E402
 from rclpy.executors import SingleThreadedExecutor  # noqa: E402
 from rclpy.node import Node  # noqa: E402
-from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy  # noqa: E402
 from rosgraph_msgs.msg import Clock  # noqa: E402
 from sensor_msgs.msg import Imu, NavSatFix  # noqa: E402
+from std_msgs.msg import String  # noqa: E402
 from std_srvs.srv import Trigger  # noqa: E402
 from tf2_msgs.msg import TFMessage  # noqa: E402
 
@@ -76,18 +77,23 @@ from . import analysis_services as analysis  # noqa: E402
 from . import conversion as messages  # noqa: E402
 from .command_checks import CommandRejected, InputLimits, validate  # noqa: E402
 from .config import PARAMETERS, PREFIXED, ConfigError, DynamicsConfig  # noqa: E402
-from .node_base import ConfiguredNode  # noqa: E402
+from .node_base import ConfiguredNode, usage_if_asked  # noqa: E402
+from .qos import COMMAND_QOS, EVENTS_QOS, LATCHED_QOS, STREAM_QOS  # noqa: E402
 from .qualities_service import register_qualities  # noqa: E402
 
-# The history a free-running node keeps for a subscriber that lags (the recorder, writing each sample):
-# reliable delivery drops only what falls out of it, so it holds more than a check case's 801 steps.
-STREAM_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=5000, reliability=ReliabilityPolicy.RELIABLE)
-COMMAND_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=10, reliability=ReliabilityPolicy.RELIABLE)
-LATCHED_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1, reliability=ReliabilityPolicy.RELIABLE,
-                         durability=DurabilityPolicy.TRANSIENT_LOCAL)
 MAX_STEPS_PER_CALL = 100_000
 LAG_RESYNC_S = 0.25             # real time: a step later than this re-anchors the pacing (no catch-up burst)
 HELD_REPUBLISH_S = 0.5         # wall s: a paused node, or one waiting for its first lockstep commands, repeats its state
+
+
+def _request_dict(req) -> dict:
+    """A service request's fields as JSON-able values."""
+    out = {}
+    for name in req.get_fields_and_field_types():
+        v = getattr(req, name)
+        out[name] = [float(a) if not isinstance(a, str) else a for a in v] if hasattr(v, "__len__") and \
+            not isinstance(v, str) else v
+    return out
 
 
 class _Group:
@@ -157,6 +163,7 @@ class DynamicsNode(ConfiguredNode):
         self._stop = False
         self._stopping = threading.Event()
         self.paused = bool(self.cfg.start_paused)
+        self._paused_by_stop = False
         self.rtf = float(self.cfg.real_time_factor)
         self.status_message = ""
         self.surfaces, self.throttle = _Group(), _Group()
@@ -190,6 +197,7 @@ class DynamicsNode(ConfiguredNode):
         self.pub_mass = self.create_publisher(InertiaStamped, "mass", qos)
         self.pub_fix = self.create_publisher(NavSatFix, "fix", qos)
         self.pub_info = self.create_publisher(VehicleInfo, "vehicle_info", LATCHED_QOS)
+        self.pub_events = self.create_publisher(String, "sim/events", EVENTS_QOS)
         self.pub_imu = [self.create_publisher(Imu, f"imu/{n}", qos) for n in ("cg",) + tuple(self.scenario.sensor_names)]
         by_topic = {T.CLOCK: self.pub_clock, T.FLIGHT_STATE: self.pub_state, T.ACCELEROMETERS: self.pub_accel,
                     T.ENGINES: self.pub_engines, T.ODOMETRY: self.pub_odom, T.TF: self.pub_tf,
@@ -298,7 +306,7 @@ class DynamicsNode(ConfiguredNode):
                     if self._published_k != self.engine.k:      # the last step's outputs, like simulate's
                         self._publish()
                         self._published_k = self.engine.k
-                    self.paused = True
+                    self.paused = self._paused_by_stop = True
                     self.status_message = f"stopped at stop_at_s = {stop_at:g} s"
                     self.get_logger().info(self.status_message)
                 if self.paused:
@@ -496,7 +504,7 @@ class DynamicsNode(ConfiguredNode):
             with self._cv:
                 self.last_trim = (result["x"].copy(), result["u"].copy())
         if req.apply:
-            self._apply_trim(result, res)
+            self._apply_trim(result, res, req.option, _request_dict(req))
         self.get_logger().info(f"trim {req.option}: {res.message} in {time.perf_counter() - t0:.3f} s"
                                f"{' (applied)' if res.applied else ''}")
         return res
@@ -551,13 +559,18 @@ class DynamicsNode(ConfiguredNode):
             setattr(res, values_key, messages.doubles(list(d.values())))
         res.at_limits, res.ineffective = result["at_limits"], result["ineffective"]
 
-    def _apply_trim(self, result: dict, res):
+    def _apply_trim(self, result: dict, res, req_option: str = "", request: dict | None = None):
         """Reset the running simulation to a converged trim, at simulation time 0 (Trim.srv says so)."""
         if not res.converged:
             res.message += "; not applied (not converged)"
             return
         try:
-            self._reset_to(result["x"], result["u"], 0.0, pause=self.paused)
+            # A run stopped at stop_at_s restarts from the trim and goes on; one the user paused stays paused.
+            pause = self.paused and not self._paused_by_stop
+            self._reset_to(result["x"], result["u"], 0.0, pause=pause,
+                           event={"service": "trim", "option": req_option, "request": request})
+            if pause:
+                self.status_message = "paused (trim applied at t = 0; sim/resume to go on)"
             res.applied = True
             res.epoch = self.epoch
         except ValueError as exc:
@@ -598,10 +611,17 @@ class DynamicsNode(ConfiguredNode):
         res.x0, res.u0, res.y0 = (messages.doubles(lm[k]) for k in ("x0", "u0", "y0"))
         return res
 
-    def _reset_to(self, x, u, t0, pause):
+    def _reset_to(self, x, u, t0, pause, event: dict):
+        """Restart the run from (x, u) at t0; ``event`` (the service and its request) goes out on sim/events with
+        the state and inputs it restarts from, so a bag of the run has what reproduces it."""
         with self._cv:
             self.engine.reset(x, u, t0)
             self.epoch += 1
+            self._paused_by_stop = False
+            record = dict(event, epoch=self.epoch, time_s=float(t0), paused=bool(pause),
+                          state_names=list(self.model.state_names), state=[float(v) for v in self.engine.x[0]],
+                          input_names=list(self.model.input_names), inputs=[float(v) for v in self.engine.u])
+            self.pub_events.publish(String(data=json.dumps(record)))
             self.surfaces.clear()
             self.throttle.clear()
             self.lockstep_timeouts = self.late = 0      # Reset.srv: the stale-command counters restart
@@ -648,7 +668,7 @@ class DynamicsNode(ConfiguredNode):
             elif vals.size:
                 idx, v = validate(self.limits, model.input_names, vals, "reset inputs")
                 u[idx] = v
-            self._reset_to(x, u, float(req.time_s), req.pause)
+            self._reset_to(x, u, float(req.time_s), req.pause, event={"service": "reset", "request": _request_dict(req)})
         except (ValueError, KeyError, analysis.AnalysisError, CommandRejected) as exc:
             res.success, res.message = False, str(exc)
             res.sim_time_s = self.engine.t
@@ -724,7 +744,15 @@ class DynamicsNode(ConfiguredNode):
         return res
 
 
+USAGE = ("dynamics_node",
+             "The hsct_sim dynamics node: integrates the vehicle model, publishes /clock, state, "
+             "accelerometers, engines, IMUs, odometry, fix and TF; takes surface and throttle commands; "
+             "serves trim, linearize, reset, pause, resume, step.")
+
+
 def main(argv=None) -> int:
+    if usage_if_asked(argv, *USAGE, PARAMETERS, PREFIXED):
+        return 0
     environment.restore_interrupt()
     return shutdown.run_node(DynamicsNode, argv, "dynamics node",
                              (ConfigError, analysis.AnalysisError, ValueError, KeyError, FileNotFoundError))

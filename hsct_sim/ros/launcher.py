@@ -2,8 +2,9 @@
 
 The PyPI wheels of ROS 2 have no ``ros2 launch``; this is the small part of it the project needs.
 A launch configuration is one standard ROS 2 parameter file with a section per node
-(``/hsct/dynamics``, ``/hsct/controller``, ``/hsct/recorder``); each node present is started as
-``python -m hsct_sim.ros.<node>_node --ros-args --params-file FILE [-p name:=value ...]``.
+(``/hsct/dynamics``, ``/hsct/controller``, ``/hsct/recorder``); each node to start (:func:`plan`) is started as
+``python -m hsct_sim.ros.<node>_node --ros-args [--params-file FILE] [-p name:=value ...]`` (a plain scenario
+name has no file: its parameters are all ``-p``; nothing is written to /tmp).
 On a full ROS 2 installation ``ros2 launch hsct_sim hsct_sim.launch.py config:=FILE`` does the same.
 
 * DDS stays on loopback (:mod:`hsct_sim.ros.environment`: the shipped Fast DDS profile) unless the caller
@@ -23,7 +24,6 @@ from __future__ import annotations
 import signal
 import subprocess
 import sys
-import tempfile
 import threading
 import time
 from dataclasses import dataclass, field
@@ -52,32 +52,35 @@ def launch_configs() -> list:
     return sorted(p.stem for p in (config_dir() / "ros").glob("*.yaml"))
 
 
-def resolve(name_or_path: str, record: bool = False) -> Path:
-    """A launch configuration: a path, a name in config/ros, or a plain scenario name.
+@dataclass
+class LaunchConfig:
+    """What ``hsct-sim launch NAME`` starts from: a parameter file (None for a plain scenario name) and the
+    parameters of each node it has a section for."""
+    path: Path | None
+    sections: dict
+    name: str = ""
 
-    A plain scenario name gives the dynamics node alone, which writes nothing; ``record`` adds the
-    recorder (its files in ``results`` unless the launch overrides ``out_dir``).
-    """
+
+def resolve(name_or_path: str) -> LaunchConfig:
+    """A launch configuration: a path, a name in config/ros, or a plain scenario name (the dynamics node alone,
+    its scenario given on its command line: nothing is written to disk)."""
     p = Path(name_or_path)
     if p.suffix in (".yaml", ".yml") and p.exists():
-        return p
+        return LaunchConfig(p, node_sections(p), p.stem)
     candidate = config_dir() / "ros" / f"{name_or_path}.yaml"
     if candidate.exists():
-        return candidate
+        return LaunchConfig(candidate, node_sections(candidate), name_or_path)
     if (config_dir() / "scenarios" / f"{name_or_path}.yaml").exists():
-        # A scenario without a launch configuration: the dynamics node alone (an external controller's use).
-        data = {f"{NAMESPACE}/dynamics": {"ros__parameters": {"scenario": name_or_path}}}
-        if record:
-            data[f"{NAMESPACE}/recorder"] = {"ros__parameters": {"scenario": name_or_path, "out_dir": "results"}}
-        tmp = Path(tempfile.mkdtemp(prefix="hsct_launch_")) / f"{name_or_path}.yaml"
-        tmp.write_text(yaml.safe_dump(data))
-        return tmp
+        return LaunchConfig(None, {"dynamics": {"scenario": name_or_path}}, name_or_path)
     raise LaunchError(f"no launch configuration {name_or_path!r}: not a file, not in {config_dir() / 'ros'} "
                       f"({', '.join(launch_configs())}), not a scenario in {config_dir() / 'scenarios'}")
 
 
-def node_sections(path: Path) -> dict:
-    """{node: parameters} of a ROS 2 parameter file, for the nodes this launcher knows."""
+def node_sections(path) -> dict:
+    """{node: parameters} of a ROS 2 parameter file (or of a :class:`LaunchConfig`), for the nodes this launcher knows."""
+    if isinstance(path, LaunchConfig):
+        return path.sections
+    path = Path(path)
     data = yaml.safe_load(path.read_text()) or {}
     if not isinstance(data, dict):
         raise LaunchError(f"{path}: not a ROS 2 parameter file (top level must map node names)")
@@ -94,6 +97,59 @@ def node_sections(path: Path) -> dict:
     return out
 
 
+@dataclass
+class Options:
+    """The launcher's flags (``hsct-sim launch --help``); each one is honoured in every form of the command
+    (a configuration name, a parameter file, a scenario name) or refused by :func:`plan` with the reason."""
+    record: bool = False
+    out: str | None = None
+    foxglove_port: int | None = None
+    foxglove_host: str = "127.0.0.1"
+    dynamics_only: bool = False
+    no_controller: bool = False
+    no_recorder: bool = False
+    lockstep: bool | None = None
+    real_time_factor: float | None = None
+
+
+def plan(config: LaunchConfig, opts: Options) -> tuple:
+    """(nodes to start in start order, {node: parameter overrides}) of a configuration and the flags.
+
+    The recorder starts where the configuration has one (unless --no-recorder or --dynamics-only) and whenever
+    --record, --out or --foxglove asks for it (it writes the bag and serves Foxglove); its scenario is the
+    dynamics node's.  Contradictory flags are an error that says which.
+    """
+    wants_recorder = [f for f, on in (("--record", opts.record), ("--out", opts.out is not None),
+                                      ("--foxglove", opts.foxglove_port is not None)) if on]
+    if opts.no_recorder and wants_recorder:
+        raise LaunchError(f"--no-recorder contradicts {', '.join(wants_recorder)} (the recorder writes the bag "
+                          f"and serves Foxglove)")
+    if opts.real_time_factor is not None and opts.real_time_factor < 0:
+        raise LaunchError("--rtf must be positive (use --free-run for as fast as possible)")
+    sections = config.sections
+    nodes = {"dynamics"}
+    if "controller" in sections and not (opts.no_controller or opts.dynamics_only):
+        nodes.add("controller")
+    if wants_recorder or ("recorder" in sections and not (opts.no_recorder or opts.dynamics_only)):
+        nodes.add("recorder")
+    overrides = {n: {} for n in NODE_MODULES}
+    if opts.real_time_factor is not None:
+        overrides["dynamics"]["real_time_factor"] = float(opts.real_time_factor)
+    if opts.lockstep is not None:
+        overrides["dynamics"]["lockstep"] = bool(opts.lockstep)
+    if "recorder" in nodes:
+        rec = overrides["recorder"]
+        if "recorder" not in sections:      # a recorder the file does not configure: the dynamics node's scenario
+            rec["scenario"] = str(sections["dynamics"].get("scenario", "yaw_doublet"))
+            rec["out_dir"] = "results"
+        if opts.out is not None:
+            rec["out_dir"] = opts.out
+        if opts.foxglove_port is not None:
+            # The recorder subscribes to every topic already: it serves them (hsct_sim.recording.foxglove_live).
+            rec.update(foxglove_port=int(opts.foxglove_port), foxglove_host=opts.foxglove_host)
+    return [n for n in START_ORDER if n in nodes], {n: o for n, o in overrides.items() if o}
+
+
 def _param_arg(name, value) -> str:
     return f"{name}:={yaml.safe_dump(value, default_flow_style=True).strip().removesuffix('...').strip()}"
 
@@ -108,12 +164,12 @@ class NodeProcess:
 
 
 class Launch:
-    def __init__(self, config: Path, overrides: dict | None = None, skip=(), domain_id=None,
+    def __init__(self, config, nodes=None, overrides: dict | None = None, domain_id=None,
                  timeout_s: float = 0.0, echo=True, python=sys.executable):
-        self.config = Path(config)
-        self.sections = node_sections(self.config)
+        self.config = config if isinstance(config, LaunchConfig) else resolve(str(config))
+        self.sections = self.config.sections
         self.overrides = overrides or {}
-        self.nodes = [n for n in START_ORDER if n in self.sections and n not in skip]
+        self.nodes = list(nodes) if nodes is not None else [n for n in START_ORDER if n in self.sections]
         self.env = ros_environment(domain_id=domain_id)
         self.timeout_s = timeout_s
         self.echo = echo
@@ -123,8 +179,14 @@ class Launch:
         self.ready_timeout_s = 30.0
 
     def command(self, node: str) -> list:
-        cmd = [self.python, "-m", NODE_MODULES[node], "--ros-args", "--params-file", str(self.config)]
-        for name, value in self.overrides.get(node, {}).items():
+        """The node's command line: its section of the file (if the file has one), then each parameter given
+        otherwise (a scenario name's, the flags') as ``-p name:=value``."""
+        cmd = [self.python, "-m", NODE_MODULES[node], "--ros-args"]
+        if self.config.path is not None and node in self.sections:
+            cmd += ["--params-file", str(self.config.path)]
+        given = dict(self.sections.get(node, {})) if self.config.path is None else {}
+        given.update(self.overrides.get(node, {}))
+        for name, value in given.items():
             cmd += ["-p", _param_arg(name, value)]
         return cmd
 
@@ -201,8 +263,9 @@ class Launch:
 
     def run(self) -> int:
         """Start, watch until complete (controller done), failed, timed out or interrupted; stop; status."""
-        self._say(f"{self.config}: starting {', '.join(self.nodes)} (ROS_DOMAIN_ID={self.env.get('ROS_DOMAIN_ID', '0')}, "
-                  f"{describe(self.env)})")
+        domain = self.env.get("ROS_DOMAIN_ID", "0")
+        self._say(f"{self.config.path or self.config.name}: starting {', '.join(self.nodes)} "
+                  f"(ROS_DOMAIN_ID={domain}, {describe(self.env)})")
         t0 = time.monotonic()
         main = threading.current_thread() is threading.main_thread()
         previous = signal.signal(signal.SIGTERM, _raise_interrupt) if main else None   # SIGTERM stops the nodes too

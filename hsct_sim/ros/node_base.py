@@ -74,3 +74,19 @@ class ConfiguredNode(Node):
             if p.name in self._live:
                 self._on_change(p.name, p.value)
         return SetParametersResult(successful=True)
+
+
+def usage_if_asked(argv, executable: str, summary: str, specs, prefixed=()) -> bool:
+    """Print the node's usage and parameters and return True if -h/--help is among its own arguments (those
+    before ``--ros-args``): the node then starts nothing."""
+    import sys
+
+    from .config import parameter_table
+    args = list(sys.argv if argv is None else argv)[1:]
+    own = args[:args.index("--ros-args")] if "--ros-args" in args else args
+    if not any(a in ("-h", "--help") for a in own):
+        return False
+    print(f"usage: {executable} [-h] [--ros-args [--params-file FILE] [-p NAME:=VALUE ...] [-r __ns:=/hsct] ...]\n\n"
+          f"{summary}\n\nParameters (a ROS 2 parameter file's /hsct/<node> section, or -p):\n\n"
+          f"{parameter_table(specs, prefixed)}")
+    return True

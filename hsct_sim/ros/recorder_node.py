@@ -40,14 +40,17 @@ environment.apply_defaults()
 from rclpy.callback_groups import CallbackGroup  # noqa: E402
 from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy  # noqa: E402
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy  # noqa: E402
+from rclpy.serialization import deserialize_message  # noqa: E402
 
+from ..recording import topics as T  # noqa: E402
 from . import run_results  # noqa: E402
 from .config import ParameterSpec  # noqa: E402
-from .dynamics_node import LATCHED_QOS  # noqa: E402
-from .node_base import ConfiguredNode  # noqa: E402
+from .node_base import ConfiguredNode, usage_if_asked  # noqa: E402
+from .qos import LATCHED_QOS, rosbag2_profile  # noqa: E402
 from .replay_node import message_class  # noqa: E402
 
 READY_LINE = "recorder: ready"
+EVENTS_KEY = "hsct_sim.events"     # custom_data / MCAP metadata key of the run's resets and applied trims
 NOT_RECORDED = frozenset({"/rosout", "/parameter_events"})
 DISCOVERY_PERIOD_S = 0.1
 # A lagging recorder must not lose what its reader's queue overwrites: measured, 708 to 801 of the check case's 801
@@ -119,6 +122,7 @@ class RecorderNode(ConfiguredNode):
         self.out_dir = Path(str(p.get("out_dir", "results")))
         self.scenario_name = str(p.get("scenario", ""))
         self.held = {}              # topic -> (sample key, receive ns, msgtype, data): the last of its sample
+        self.events = []            # JSON texts of the run's resets and applied trims (sim/events), in order
         self.subscribed = {}
         self.streams = {}           # subscription's handle -> (subscription, topic, msgtype, stamp offset): the loop's
         self._group = _TakenByTheRecorder()
@@ -160,13 +164,19 @@ class RecorderNode(ConfiguredNode):
                 self.get_logger().warning(f"not recording {topic}: no Python type {msgtype} here")
                 self.subscribed[topic] = None
                 continue
-            latched = any(i.qos_profile.durability == DurabilityPolicy.TRANSIENT_LOCAL
-                          for i in self.get_publishers_info_by_topic(topic))
+            publishers = self.get_publishers_info_by_topic(topic)
+            latched = any(i.qos_profile.durability == DurabilityPolicy.TRANSIENT_LOCAL for i in publishers)
             if latched:
                 self.bag.latched.add(topic)
+            if publishers:      # what rosbag2 records: each publisher's offered QoS, as it offers it
+                self.bag.offered[topic] = [rosbag2_profile(i.qos_profile, topic) for i in publishers]
+            qos = RECORD_QOS
+            if latched:     # as deep as its deepest publisher keeps (the run's events: every one of them)
+                qos = QoSProfile(depth=max([LATCHED_QOS.depth] + [p["depth"] for p in self.bag.offered[topic]]),
+                                 history=LATCHED_QOS.history, reliability=LATCHED_QOS.reliability,
+                                 durability=LATCHED_QOS.durability)
             sub = self.subscribed[topic] = self.create_subscription(
-                cls, topic, _taken_by_the_loop, LATCHED_QOS if latched else RECORD_QOS, raw=True,
-                callback_group=self._group)
+                cls, topic, _taken_by_the_loop, qos, raw=True, callback_group=self._group)
             self.streams[sub.handle.pointer] = (sub, topic, msgtype, stamp_offset(cls))
 
     def take(self, timeout_s: float) -> int:
@@ -216,7 +226,19 @@ class RecorderNode(ConfiguredNode):
                 self.bag.write_encoded(out)
             if msgtype == "hsct_msgs/msg/VehicleInfo":
                 self._on_info()
+            if topic == T.EVENTS:
+                self._on_events(out + [(topic, msgtype, held[3], held[1])])
         return n
+
+    def _on_events(self, written):
+        """Keep each reset and applied trim (sim/events) for the bag's metadata (custom_data, and an MCAP
+        metadata record at close): a run whose trim came from the service is reproducible from its bag."""
+        from std_msgs.msg import String
+        for *_, data, _received in written:
+            text = deserialize_message(data, String).data
+            if text not in self.events:
+                self.events.append(text)
+        self.bag.custom[EVENTS_KEY] = "[" + ", ".join(self.events) + "]"
 
     def _on_info(self):
         if not self.ready:
@@ -269,7 +291,14 @@ def _taken_by_the_loop(_data):
     raise AssertionError("the recorder's loop takes these messages itself")
 
 
+USAGE = ("recorder_node",
+             "The hsct_sim recorder node: records every topic to a rosbag2 MCAP bag; optionally serves "
+             "Foxglove live.")
+
+
 def main(argv=None) -> int:
+    if usage_if_asked(argv, *USAGE, PARAMETERS, ()):
+        return 0
     environment.restore_interrupt()
     return shutdown.run_node(RecorderNode, argv, "recorder node")
 

@@ -33,7 +33,7 @@ def _stamp(msg):
 def test_sample_key_is_the_stamp_rclpy_reads():
     """Every topic the node publishes: equal keys exactly where rclpy's deserialized stamps are equal."""
     topics = bench_recorder.encoded_topics(81)
-    assert len(topics) == 12      # vehicle info, static TF, /clock and the 9 stream topics
+    assert len(topics) == 13      # vehicle info, static TF, /clock and the 10 stream topics
     for topic, msgtype, rows in topics:
         cls = message_class(msgtype)
         offset = stamp_offset(cls)

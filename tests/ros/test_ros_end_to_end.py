@@ -91,6 +91,9 @@ def test_check_case_through_the_launcher_equals_the_library(tmp_path, domain_id)
     from hsct_sim.recording import record_time_history
     msgs = read_everything(bag)
     for topic, rows in msgs.items():
+        if topic == "/hsct/sim/events":         # no stamp: one JSON text per reset or applied trim
+            assert all('"service": "reset"' in m.data for m in rows) and rows, topic
+            continue
         # A run restarts where its sample time goes back (the controller's Reset to t = 0, after the node's
         # first lockstep wait timed out and it stepped on): what came before stays in the bag, as rosbag2
         # keeps it, and the readers take the last run. Within a run, each sample is there once.
