@@ -98,3 +98,19 @@ def test_ros_replay_rerecorded_is_identical(logged, tmp_path, monkeypatch):
             assert [d for t, d in got if t == topic] == [d for t, d in expect if t == topic], topic
     finally:
         rclpy.try_shutdown()
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(not _HAVE_ROS, reason="needs rclpy and the hsct_msgs interface package (issue 4's set-up)")
+def test_replay_prints_no_library_deprecation_as_its_own(logged, tmp_path):
+    """Issue 25: every replay printed "warning: module 'sre_parse' is deprecated" (a ROS wheel's import) as the
+    product's; a warning of our own code still shows (the cli's filter keeps those)."""
+    import os
+    import subprocess
+    import sys
+    _, _, path = logged
+    env = dict(os.environ, ROS_DOMAIN_ID=str(domains.block_start() + domains.REPLAY))
+    out = subprocess.run([sys.executable, "-m", "hsct_sim.app.cli", "replay", str(path), "--rate", "100", "--end",
+                          "0.2"], capture_output=True, text=True, timeout=120, env=env)
+    assert out.returncode == 0, out.stderr[-2000:]
+    assert "published" in out.stdout and "deprecated" not in out.stderr, out.stderr

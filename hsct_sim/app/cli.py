@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import pkgutil
 import sys
 import warnings
@@ -32,7 +33,12 @@ def main(argv=None) -> int:
         p.set_defaults(handler=module.run)
     args = parser.parse_args(argv)
 
+    package = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
     def show(message, category, filename, lineno, file=None, line=None):
+        # A library's deprecation notice about its own imports (sre_parse, from the ROS wheels) is not ours to say.
+        if issubclass(category, DeprecationWarning) and not os.path.abspath(filename).startswith(package):
+            return
         print(f"hsct-sim {args.command}: warning: {message}", file=sys.stderr)
     with warnings.catch_warnings():
         warnings.simplefilter("always")

@@ -20,6 +20,8 @@ ODOMETRY = "/hsct/odometry"
 TF = "/tf"
 TF_STATIC = "/tf_static"
 EVENTS = "/hsct/sim/events"                      # every reset and applied trim: what a replay needs (JSON text)
+RUN_FINISHED = "/hsct/controller/finished"       # the controller's run is complete (JSON: sim time, epoch)
+RESULTS_WRITTEN = "/hsct/recorder/results"       # the recorder wrote the run's results (their summary text)
 FIX = "/hsct/fix"                                # geodetic position (sensor_msgs/NavSatFix), the model's Earth
 IMU_PREFIX = "/hsct/imu/"                        # + "cg" or a sensor's name
 
@@ -45,11 +47,13 @@ TYPES = {
     TF_STATIC: "tf2_msgs/msg/TFMessage",
     FIX: "sensor_msgs/msg/NavSatFix",
     EVENTS: "std_msgs/msg/String",
+    RUN_FINISHED: "std_msgs/msg/String",
+    RESULTS_WRITTEN: "std_msgs/msg/String",
 }
 IMU_TYPE = "sensor_msgs/msg/Imu"
 
 # Topics published once and kept for late joiners (transient-local durability in the QoS we record).
-LATCHED = frozenset({VEHICLE_INFO, TF_STATIC})
+LATCHED = frozenset({VEHICLE_INFO, TF_STATIC, RUN_FINISHED, RESULTS_WRITTEN})
 COMMANDS = frozenset({SURFACE_COMMAND, THROTTLE_COMMAND, NAMED_COMMAND})
 
 #: The QoS each kind of topic is published with (hsct_sim.ros.qos makes rclpy profiles of these; the bag's

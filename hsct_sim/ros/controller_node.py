@@ -27,6 +27,7 @@ Parameters (``config/ros/*.yaml``, section ``/hsct/controller``)::
 """
 from __future__ import annotations
 
+import json
 import math
 import sys
 import time
@@ -42,9 +43,11 @@ import numpy as np  # noqa: E402
 from hsct_msgs.msg import FlightState, NamedInputs, SurfaceCommand, ThrottleCommand, VehicleInfo  # noqa: E402
 from hsct_msgs.srv import Reset, Trim  # noqa: E402
 from rclpy.executors import SingleThreadedExecutor  # noqa: E402
+from std_msgs.msg import String  # noqa: E402
 
 from ..control.laws import ControlLaw, Loops, load_maneuvers, load_pitch_program  # noqa: E402
 from ..core.config_io import config_dir  # noqa: E402
+from ..recording import topics as T  # noqa: E402
 from ..recording.messages import named_commands  # noqa: E402
 from . import conversion as messages  # noqa: E402
 from .config import PREFIXED, ParameterSpec  # noqa: E402
@@ -61,6 +64,8 @@ PARAMETERS = (
                   "both); relative to the current folder, then to the hsct_sim config folder"),
     ParameterSpec("exit_after_s", "double", 0.0, "simulation s after engaging to exit; 0: never", 0, _INF),
     ParameterSpec("service_timeout_s", "double", 30.0, "wall s to wait for the dynamics node's services", 0, _INF),
+    ParameterSpec("results_timeout_s", "double", 300.0, "wall s to wait, once done, for a recorder to write the "
+                  "results", 0, _INF),
 ) + tuple(ParameterSpec(f"loops.{name}", "bool" if isinstance(value, bool) else "double", value,
                         f"example control law: {name.replace('_', ' ')}")
           for name, value in ((f, getattr(Loops(), f)) for f in Loops.__dataclass_fields__))
@@ -111,6 +116,12 @@ class ControllerNode(ConfiguredNode):
         self.pub_named = self.create_publisher(NamedInputs, "controls/named", COMMAND_QOS)
         self.trim_client = self.create_client(Trim, "trim")
         self.reset_client = self.create_client(Reset, "sim/reset")
+        # The end of the run, for the recorder (it writes the results, then says so): created now, so the
+        # recorder has subscribed long before the run ends.
+        self.pub_finished = self.create_publisher(String, T.RUN_FINISHED, LATCHED_QOS)
+        self.results = None
+        self.create_subscription(String, T.RESULTS_WRITTEN, self._on_results, LATCHED_QOS)
+        self.results_timeout_s = float(self.params.get("results_timeout_s", 300.0))
         self._exec = SingleThreadedExecutor(context=self.context)
         self._exec.add_node(self)
 
@@ -240,7 +251,27 @@ class ControllerNode(ConfiguredNode):
             print(f"hsct_sim controller node: configuration error: {exc}", file=sys.stderr, flush=True)
             return 2
         shutdown.spin_until_stopped(self._exec, signals.event, lambda: self.done)
+        if self.done and not signals.event.is_set():
+            self._report_finished(signals)
         return 0
+
+    def _on_results(self, msg):
+        self.results = msg.data
+
+    def _report_finished(self, signals):
+        """Say the run is complete; with a recorder in the graph, wait (``results_timeout_s`` at most) until it
+        has written the results, so a launcher that ends the launch when this node exits (ros2 launch's
+        OnProcessExit) gets them whichever launcher it is."""
+        self.pub_finished.publish(String(data=json.dumps({"t_engage_s": float(getattr(self, "t_engage", 0.0)),
+                                                          "epoch": int(self._epoch)})))
+        if not any(name == "recorder" for name, _ in self.get_node_names_and_namespaces()):
+            return
+        deadline = time.monotonic() + self.results_timeout_s
+        shutdown.spin_until_stopped(self._exec, signals.event,
+                                    lambda: self.results is not None or time.monotonic() > deadline)
+        if self.results is None:
+            self.get_logger().warning(f"the recorder wrote no results within results_timeout_s = "
+                                      f"{self.results_timeout_s:g} s; exiting")
 
     def close(self):
         self._exec.shutdown()

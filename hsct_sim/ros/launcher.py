@@ -14,9 +14,10 @@ On a full ROS 2 installation ``ros2 launch hsct_sim hsct_sim.launch.py config:=F
 * the run is complete when the controller exits 0 (it exits after ``exit_after_s``); the others
   are then stopped with SIGINT (each exits within 2 s; the recorder closes its bag), SIGTERM after
   a grace period, SIGKILL last;
-* then, with a recorder, the results are written from its closed bag, in this process
-  (:func:`hsct_sim.ros.run_results.write_results`: CSV, PNG, Rerun recording, summary), so that no
-  node's stop waits for them;
+* the recorder writes the results (:func:`hsct_sim.ros.run_results.write_results`: CSV, PNG, Rerun recording,
+  summary) from its closed bag when the controller reports the run complete, before the controller exits (so
+  ``ros2 launch`` gives the same results); where it did not (a time-out, Ctrl-C), they are written here from
+  its bag once it stopped;
 * a node that exits on its own with an error stops the launch (exit status 1) and is named.
 """
 from __future__ import annotations
@@ -36,6 +37,7 @@ from .environment import describe, ros_environment
 from .shutdown import block_stop_signals
 
 READY_LINE = "recorder: ready"    # hsct_sim.ros.recorder_node.READY_LINE (not imported: it needs rclpy)
+RESULTS_LINE = "recorder: results written"      # hsct_sim.ros.recorder_node.RESULTS_LINE
 NODE_MODULES = {"dynamics": "hsct_sim.ros.dynamics_node", "recorder": "hsct_sim.ros.recorder_node",
                 "controller": "hsct_sim.ros.controller_node"}
 START_ORDER = ("dynamics", "recorder", "controller")
@@ -249,6 +251,8 @@ class Launch:
         """With a recorder: its results from its closed bag (see the module docstring); the launch's status."""
         if "recorder" not in self.procs:
             return status
+        if any(line.strip() == RESULTS_LINE for line in self.procs["recorder"].lines):
+            return status               # the recorder wrote them when the controller said the run was complete
         from .run_results import write_results
         params = {**self.sections.get("recorder", {}), **self.overrides.get("recorder", {})}
         try:

@@ -41,6 +41,7 @@ from rclpy.callback_groups import CallbackGroup  # noqa: E402
 from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy  # noqa: E402
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy  # noqa: E402
 from rclpy.serialization import deserialize_message  # noqa: E402
+from std_msgs.msg import String  # noqa: E402
 
 from ..recording import topics as T  # noqa: E402
 from . import run_results  # noqa: E402
@@ -50,6 +51,7 @@ from .qos import LATCHED_QOS, rosbag2_profile  # noqa: E402
 from .replay_node import message_class  # noqa: E402
 
 READY_LINE = "recorder: ready"
+RESULTS_LINE = "recorder: results written"     # hsct_sim.ros.launcher.RESULTS_LINE: it then writes none itself
 EVENTS_KEY = "hsct_sim.events"     # custom_data / MCAP metadata key of the run's resets and applied trims
 NOT_RECORDED = frozenset({"/rosout", "/parameter_events"})
 DISCOVERY_PERIOD_S = 0.1
@@ -123,6 +125,8 @@ class RecorderNode(ConfiguredNode):
         self.scenario_name = str(p.get("scenario", ""))
         self.held = {}              # topic -> (sample key, receive ns, msgtype, data): the last of its sample
         self.events = []            # JSON texts of the run's resets and applied trims (sim/events), in order
+        self.finish_requested = self.finished = False      # the controller said the run is complete / results out
+        self.pub_results = self.create_publisher(String, T.RESULTS_WRITTEN, LATCHED_QOS)
         self.subscribed = {}
         self.streams = {}           # subscription's handle -> (subscription, topic, msgtype, stamp offset): the loop's
         self._group = _TakenByTheRecorder()
@@ -228,12 +232,13 @@ class RecorderNode(ConfiguredNode):
                 self._on_info()
             if topic == T.EVENTS:
                 self._on_events(out + [(topic, msgtype, held[3], held[1])])
+            if topic == T.RUN_FINISHED:
+                self.finish_requested = True
         return n
 
     def _on_events(self, written):
         """Keep each reset and applied trim (sim/events) for the bag's metadata (custom_data, and an MCAP
         metadata record at close): a run whose trim came from the service is reproducible from its bag."""
-        from std_msgs.msg import String
         for *_, data, _received in written:
             text = deserialize_message(data, String).data
             if text not in self.events:
@@ -259,28 +264,56 @@ class RecorderNode(ConfiguredNode):
         self._exec.add_node(self)
         next_turn = 0.0
         while not signals.event.is_set():
-            if self.take(WAIT_S) < GATHER_BELOW:
+            if self.finished:
+                signals.event.wait(WAIT_S)
+            elif self.take(WAIT_S) < GATHER_BELOW:
                 time.sleep(GATHER_S)
+            if self.finish_requested and not self.finished:
+                self.finish()
             now = time.monotonic()
             if now >= next_turn:            # discovery, the ready line, Foxglove's latched repeat, parameters
                 self._exec.spin_once(timeout_sec=0)
                 next_turn = now + WAIT_S
-        # Take in what DDS already holds (a recorder behind a free-running node may hold seconds of it).
+        if not self.finished:
+            self._drain()
+        return 0
+
+    def _drain(self):
+        """Take in what DDS already holds (a recorder behind a free-running node may hold seconds of it)."""
         end = time.monotonic() + DRAIN_S
         while time.monotonic() < end and self.take(DRAIN_QUIET_S):
             pass
-        return 0
+
+    def finish(self):
+        """The controller reported the run complete: take in the rest, close the bag, write the results from it
+        (:func:`hsct_sim.ros.run_results.write_results`, what ``hsct-sim launch`` wrote itself before) and say so
+        (``recorder/results``, and a line); then record nothing more and wait for a stop."""
+        self._drain()
+        self._close_bag()
+        self.finished = True
+        try:
+            text = run_results.write_results(self.params)
+        except Exception as exc:  # the bag is there whatever went wrong: say so, still answer the controller
+            text = f"results not written: {type(exc).__name__}: {exc}"
+            self.get_logger().error(text)
+        print(f"{RESULTS_LINE}\n{text}", flush=True)
+        self.pub_results.publish(String(data=text))
+
+    def _close_bag(self):
+        self.bag.write_encoded([(topic, msgtype, data, received)
+                                for topic, (_, received, msgtype, data) in self.held.items()])
+        self.held.clear()
+        if self.live is not None:
+            self.live.close()
+            self.live = None
+        self.bag.close()
+        print(f"recorder: bag {'closed' if self.bag.ok else 'NOT complete'}: {self.bag.bag_dir}", flush=True)
 
     def close(self):
         """Record the last sample of each topic, close the bag (and the Foxglove server), destroy the node."""
         try:
-            self.bag.write_encoded([(topic, msgtype, data, received)
-                                    for topic, (_, received, msgtype, data) in self.held.items()])
-            self.held.clear()
-            if self.live is not None:
-                self.live.close()
-            self.bag.close()
-            print(f"recorder: bag {'closed' if self.bag.ok else 'NOT complete'}: {self.bag.bag_dir}", flush=True)
+            if not self.finished:
+                self._close_bag()
         finally:
             if self._exec is not None:
                 self._exec.shutdown()

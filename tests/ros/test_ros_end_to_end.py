@@ -19,6 +19,7 @@ from std_srvs.srv import Trigger
 
 from hsct_sim.analysis.linearize import linearize
 from hsct_sim.analysis.trim import TrimRequest, trim
+from hsct_sim.recording import topics as T
 from hsct_sim.ros.environment import ros_environment
 from hsct_sim.sim.scenario import load_scenario, run_scenario
 from hsct_sim.sim.simulation import simulate
@@ -106,7 +107,8 @@ def test_check_case_through_the_launcher_equals_the_library(tmp_path, domain_id)
     assert len(msgs["/hsct/vehicle_info"]) == 1
     assert min(m.log_ns for m in log.messages) > 1_600_000_000 * 10 ** 9      # receive time, not 1970
     assert record_time_history(lib, load_scenario("yaw_doublet"), tmp_path / "lib", clock=True, commands=True).ok
-    assert set(read_log(tmp_path / "lib").topics.items()) == set(log.topics.items())
+    # ... but the run's service events (the controller's reset), which a library run has none of
+    assert set(read_log(tmp_path / "lib").topics.items()) == set(log.topics.items()) - {(T.EVENTS, T.TYPES[T.EVENTS])}
 
 
 def test_real_time_controller_commands_reach_the_dynamics(nodes, client):
