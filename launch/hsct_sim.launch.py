@@ -13,15 +13,20 @@ import os
 
 import yaml
 from ament_index_python.packages import get_package_share_directory
-from launch.actions import DeclareLaunchArgument, EmitEvent, LogInfo, OpaqueFunction, RegisterEventHandler, \
-    SetEnvironmentVariable
+from launch.actions import (
+    DeclareLaunchArgument,
+    EmitEvent,
+    LogInfo,
+    OpaqueFunction,
+    RegisterEventHandler,
+    SetEnvironmentVariable,
+)
 from launch.event_handlers import OnProcessExit
 from launch.events import Shutdown
 from launch.substitutions import LaunchConfiguration
 from launch_ros.actions import Node
 
-from hsct_sim.ros.environment import DISCOVERY_DEFAULT, DISCOVERY_VARIABLE, PROFILE_VARIABLE, describe, \
-    discovery_settings
+from hsct_sim.ros.environment import DISCOVERY_DEFAULT, DISCOVERY_VARIABLE, PROFILE_VARIABLE, describe, discovery_settings
 from launch import LaunchDescription
 
 NODES = ("dynamics", "recorder", "controller")
