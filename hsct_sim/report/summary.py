@@ -33,18 +33,37 @@ def burnout_index(th, aircraft: int = 0):
     return int(burning[0] + after[0]) if len(after) else None
 
 
+def flown(th, scenario) -> str:
+    """"<duration> s at <rate> Hz" of what a run flew (its recorded times), not what its scenario asks for."""
+    t = np.asarray(th.time_s, dtype=float)
+    dt = float(th.meta.get("dt_s") or scenario.dt_s)
+    return f"{(t[-1] - t[0]) if len(t) else 0.0:g} s at {1 / dt:g} Hz"
+
+
+#: Dutch-roll figures need an oscillation to measure: a sideslip excursion after the maneuvers of at least this.
+DUTCH_ROLL_MIN_BETA_DEG = 0.05
+
+
 def summary(scenario, runs: dict) -> str:
-    """A screen of results of ``runs`` (label -> TimeHistory) of a scenario (SI for a vehicle shown in SI)."""
+    """A screen of results of ``runs`` (label -> TimeHistory) of a scenario (SI for a vehicle shown in SI).
+
+    Titled with the scenario the run flew (``th.meta["scenario"]``, a ROS run's VehicleInfo, when it names
+    another) and the duration and rate it flew; each figure only where its manoeuvre happened.
+    """
     mass = scenario.model.mass
     varies = scenario.model.mass_model.variable
     si = scenario.vehicle.display_units == "SI"
     q = lambda value, unit: "{:,.6g} {}".format(*shown(value, unit, si))   # noqa: E731
-    lines = [f"{scenario.name}: {scenario.description}",
+    first = next(iter(runs.values()))
+    title = f"{scenario.name}: {scenario.description}"
+    if first.meta.get("scenario") and first.meta["scenario"] != scenario.name:
+        title = f"{first.meta['scenario']} (flown; {scenario.name} gives the vehicle and maneuvers shown)"
+    lines = [title,
              f"vehicle {scenario.vehicle.name}, mass {q(mass.weight_lbf, 'lbf')} at "
-             f"{mass.xcg_pmac:.3f} %MAC, {scenario.duration_s:g} s at {1 / scenario.dt_s:g} Hz" if not varies else
+             f"{mass.xcg_pmac:.3f} %MAC, {flown(first, scenario)}" if not varies else
              f"vehicle {scenario.vehicle.name}, launch mass {q(mass.mass_slug, 'slug')}, "
              f"dry {q(scenario.model.mass_model.dry_mass_slug, 'slug')}, CG at body station {q(mass.xcg_bs_in, 'in')}, "
-             f"{scenario.duration_s:g} s at {1 / scenario.dt_s:g} Hz"]
+             f"{flown(first, scenario)}"]
     if scenario.maneuvers or scenario.pitch_program is None:
         lines += _lateral_table(scenario, runs)
     if scenario.pitch_program is not None:
@@ -103,17 +122,23 @@ def _lateral_table(scenario, runs) -> list:
     lines = []
     header = (f"{'run':>8} {'beta pk':>9} {'p pk':>9} {'r pk':>9} {'phi pk':>9} {'ny_s pk':>9} "
               f"{'nz min/max':>15} {'DR period':>10} {'DR zeta':>8}")
-    lines += ["", "peaks (deg, deg/s, g); Dutch roll from beta after the doublet", header]
+    lines += ["", "peaks (deg, deg/s, g); Dutch roll from beta after the maneuvers (-: no sideslip oscillation "
+                  f"of {DUTCH_ROLL_MIN_BETA_DEG:g} deg to measure)", header]
     for label, th in runs.items():
         t = th.time_s
         beta, p, r, phi = (np.degrees(th[n][:, 0]) for n in ("beta_rad", "p", "r", "phi"))
         ny_s = th["ny_s1_g"][:, 0] if "ny_s1_g" in th.outputs else np.zeros_like(t)
         nz = th["nz_g"][:, 0]
         after = t > max((m.start_s + 2 * m.duration_s for m in scenario.maneuvers), default=0.0)
-        period, zeta = damped_oscillation(t[after], beta[after])
+        moved = bool(np.any(after)) and np.ptp(beta[after]) >= DUTCH_ROLL_MIN_BETA_DEG
+        period, zeta = damped_oscillation(t[after], beta[after]) if moved else (float("nan"), float("nan"))
 
         def pk(y):
             return y[np.argmax(np.abs(y))]
         lines.append(f"{label:>8} {pk(beta):9.3f} {pk(p):9.3f} {pk(r):9.3f} {pk(phi):9.3f} {pk(ny_s):9.4f} "
-                     f"{nz.min():7.4f}/{nz.max():7.4f} {period:10.2f} {zeta:8.3f}")
+                     f"{nz.min():7.4f}/{nz.max():7.4f} {_figure(period, 10, 2)} {_figure(zeta, 8, 3)}")
     return lines
+
+
+def _figure(value: float, width: int, decimals: int) -> str:
+    return f"{value:{width}.{decimals}f}" if np.isfinite(value) else f"{'-':>{width}}"

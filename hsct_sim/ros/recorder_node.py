@@ -9,10 +9,11 @@ topic's messages with the same header stamp (a paused node repeating its state, 
 keep only the last.  With ``foxglove_port`` > 0 it serves the same messages live over the Foxglove
 WebSocket protocol (:class:`hsct_sim.recording.foxglove_live.LiveServer`, on ``foxglove_host``, 127.0.0.1 by
 default).  On SIGINT or SIGTERM it takes in what DDS already holds for it (until nothing came for
-:data:`DRAIN_QUIET_S`, :data:`DRAIN_S` at most), closes the bag and exits 0 (within the 2 s every node has).  It
-writes nothing else: ``hsct-sim launch`` then writes the CSV, PNG,
-Rerun recording and summary from the closed bag, in its own process
-(:func:`hsct_sim.ros.run_results.write_results`, which does the same for a recorder started otherwise).
+:data:`DRAIN_QUIET_S`, :data:`DRAIN_S` at most), closes the bag and exits 0 (within the 2 s every node has).
+When the controller reports the run complete (``controller/finished``) it takes in the rest, closes the bag,
+writes the CSV, PNG, Rerun recording and summary from it (:func:`hsct_sim.ros.run_results.write_results`) and
+says so (``recorder/results``, :data:`RESULTS_LINE`): the controller exits only then, so any launcher (``ros2
+launch``, ``hsct-sim launch``) ends with the results; without that report ``hsct-sim launch`` writes them.
 
 It keeps up with a node free-running at 100x real time at 40 Hz (45,000 messages/s) where the CPU allows:
 its loop takes the messages off a wait set over the recorded topics itself, a burst at a time (no executor

@@ -1,7 +1,8 @@
 """The results of a run on the ROS 2 nodes, from the recorder's closed bag alone; no rclpy import.
 
-The recorder node only records: a stop signal closes its bag, so it stops within the 2 s every node
-has (issue 14).  ``hsct-sim launch`` then writes, in its own process, into the recorder's ``out_dir``:
+The recorder node writes these when the controller reports the run complete (a stop signal only closes its
+bag, so it stops within the 2 s every node has, issue 14); otherwise ``hsct-sim launch`` writes them, in its
+own process, into the recorder's ``out_dir``:
 ``<scenario>_ros.csv`` (the library's CSV layout), a PNG of the main responses, a Rerun recording
 ``<scenario>_ros.rrd`` and a summary (``hsct-sim run``'s), and with ``compare_with_library`` it runs
 the library's own simulation and reports the largest difference of every state.  The bag is read
@@ -65,7 +66,11 @@ def _recorded_run(bag: Path):
     if not infos:
         return None
     h = time_histories(log)
-    return time_history_of(h, infos[-1]) if len(h.get("time_s", ())) else None
+    if not len(h.get("time_s", ())):
+        return None
+    th = time_history_of(h, infos[-1])
+    th.meta["scenario"] = str(infos[-1].scenario)       # what was flown (the summary's title)
+    return th
 
 
 def write_results(recorder_params: dict) -> str:
