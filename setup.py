@@ -30,7 +30,7 @@ setup(
                              # frames' oracle (tests/test_frames_geodetic.py), socket listings of nodes
                              "pymap3d>=3", "psutil>=5"],
                     "bench": ["jsbsim>=1.2"],
-                    "foxglove": ["foxglove-sdk>=0.30,<0.31"],
+                    "foxglove": ["foxglove-sdk>=0.30,<0.31", "websockets>=13"],
                     # Monte Carlo and sweep campaigns (hsct_sim.campaign): Ray tasks, Parquet results, StateSpace export
                     "campaign": ["ray>=2.9", "pyarrow>=14", "control>=0.10"],
                     # ROS 2 Kilted from PyPI; hsct_msgs (and tf2_msgs where missing) are built by tools/setup_env.sh --ros
@@ -38,7 +38,7 @@ setup(
                             "ros-kilted-sensor-msgs", "ros-kilted-nav-msgs", "ros-kilted-geometry-msgs",
                             "ros-kilted-rosgraph-msgs", "ros-kilted-builtin-interfaces",
                             # live view and the colcon build a ROS user does
-                            "foxglove-sdk>=0.30,<0.31", "colcon-common-extensions"]},
+                            "foxglove-sdk>=0.30,<0.31", "websockets>=13", "colcon-common-extensions"]},
     data_files=[
         ("share/ament_index/resource_index/packages", ["resource/" + PACKAGE]),
         (os.path.join("share", PACKAGE), ["package.xml"]),

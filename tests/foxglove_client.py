@@ -1,6 +1,7 @@
 """A minimal Foxglove WebSocket protocol client for the tests: subscribe, decode CDR.
 
-The subprotocol is foxglove.sdk.v1, the one foxglove-sdk 0.30 serves (the protocol of foxglove.websocket.v1).
+The subprotocol: foxglove.sdk.v1 (foxglove-sdk 0.30's) or foxglove.websocket.v1 (Lichtblick's, older Foxglove
+apps', the foxglove-websocket libraries'), the same protocol; the server accepts both.
 """
 from __future__ import annotations
 
@@ -10,22 +11,24 @@ import struct
 import time
 
 
-def receive(url: str, topics: set, per_topic: int = 3, timeout_s: float = 20.0, while_waiting=None) -> dict:
+def receive(url: str, topics: set, per_topic: int = 3, timeout_s: float = 20.0, while_waiting=None,
+            subprotocol: str = "foxglove.sdk.v1") -> dict:
     """{topic: [decoded message, ...]} (at least ``per_topic`` of each, or what came within ``timeout_s``).
 
     ``while_waiting()`` is called between receives (a test publishes from it); the loop is bounded in time.
     """
-    return asyncio.run(_receive(url, topics, per_topic, timeout_s, while_waiting))
+    return asyncio.run(_receive(url, topics, per_topic, timeout_s, while_waiting, subprotocol))
 
 
-async def _receive(url, topics, per_topic, timeout_s, while_waiting):
+async def _receive(url, topics, per_topic, timeout_s, while_waiting, subprotocol):
     import websockets
     from mcap.records import Schema
     from mcap_ros2.decoder import DecoderFactory
 
     out = {t: [] for t in topics}
     deadline = time.monotonic() + timeout_s
-    async with websockets.connect(url, subprotocols=["foxglove.sdk.v1"], open_timeout=5) as ws:
+    async with websockets.connect(url, subprotocols=[subprotocol], open_timeout=5) as ws:
+        assert ws.subprotocol == subprotocol
         channels, subscribed, decoders = {}, {}, {}
         while time.monotonic() < deadline and any(len(v) < per_topic for v in out.values()):
             if while_waiting is not None:

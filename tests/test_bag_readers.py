@@ -119,3 +119,22 @@ def test_shipped_foxglove_layout_names_what_the_bags_hold(run, tmp_path):  # noq
             value = value[int(part)] if part.isdigit() else getattr(value, part)
         if fields:
             assert np.isfinite(float(value)), path
+
+
+def test_layout_plots_the_inputs_the_scenarios_move_labelled():
+    """Issue 25: the applied-inputs panel plotted DLE1-4, DTE1, DTE2 (indices 0-5) unlabelled, not the rudders the
+    check case moves.  Each path is labelled with the input at its index, and every input a shipped Reference H
+    scenario's maneuvers move is there."""
+    import json
+    import re
+    from pathlib import Path
+
+    from hsct_sim.sim.scenario import load_scenario
+    layout = json.loads((Path(__file__).resolve().parents[1] / "config" / "foxglove" / "hsct_layout.json").read_text())
+    paths = layout["configById"]["Plot!surfaces"]["paths"]
+    for name in ("yaw_doublet", "supersonic_cruise"):
+        sc = load_scenario(name)
+        by_index = {int(re.search(r"\[(\d+)\]", p["value"]).group(1)): p["label"] for p in paths}
+        assert all(sc.model.input_names[i] == label for i, label in by_index.items()), name
+        moved = {n for m in sc.maneuvers for n in m.inputs}
+        assert moved and moved <= set(by_index.values()), (name, moved)
