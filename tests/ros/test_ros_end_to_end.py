@@ -92,8 +92,11 @@ def test_check_case_through_the_launcher_equals_the_library(tmp_path, domain_id)
     from hsct_sim.recording import record_time_history
     msgs = read_everything(bag)
     for topic, rows in msgs.items():
-        if topic == "/hsct/sim/events":         # no stamp: one JSON text per reset or applied trim
+        if topic == T.EVENTS:          # no stamp: one JSON text per reset or applied trim
             assert all('"service": "reset"' in m.data for m in rows) and rows, topic
+            continue
+        if topic in (T.RUN_FINISHED, T.RESULTS_WRITTEN):      # the end of the run and the recorder's answer
+            assert len(rows) == 1, topic
             continue
         # A run restarts where its sample time goes back (the controller's Reset to t = 0, after the node's
         # first lockstep wait timed out and it stepped on): what came before stays in the bag, as rosbag2
@@ -104,11 +107,15 @@ def test_check_case_through_the_launcher_equals_the_library(tmp_path, domain_id)
         assert len(keyed) == len(set(keyed)), f"{topic}: a sample recorded twice"
         if topic == "/hsct/state":
             assert int(np.sum(runs == runs[-1])) == len(lib.time_s) == 801      # the last run, whole
+        # Issue 25: no false start -- no step before the controller was there, so one run, from t = 0 (the bag
+        # opened with /clock 0.025, 0.05, then 0.0 and FlightState twice at t = 0).
+        if topic not in ("/tf_static", "/hsct/vehicle_info", "/hsct/controls/surfaces", "/hsct/controls/throttle"):
+            assert runs[-1] == 0 and stamps[0] == 0, (topic, stamps[:3])
     assert len(msgs["/hsct/vehicle_info"]) == 1
     assert min(m.log_ns for m in log.messages) > 1_600_000_000 * 10 ** 9      # receive time, not 1970
     assert record_time_history(lib, load_scenario("yaw_doublet"), tmp_path / "lib", clock=True, commands=True).ok
     # ... but the run's service events (the controller's reset), which a library run has none of
-    assert set(read_log(tmp_path / "lib").topics.items()) == set(log.topics.items()) - {(T.EVENTS, T.TYPES[T.EVENTS])}
+    assert set(read_log(tmp_path / "lib").topics.items()) == set(log.topics.items()) - {(t, T.TYPES[t]) for t in (T.EVENTS, T.RUN_FINISHED, T.RESULTS_WRITTEN)}
 
 
 def test_real_time_controller_commands_reach_the_dynamics(nodes, client):
