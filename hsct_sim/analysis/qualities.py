@@ -324,18 +324,8 @@ def assess(lm, category: str = "B", requirements=DEFAULT_REQUIREMENTS, pitch_inp
     cap_t, zeta_t = req["short_period_cap"], req["short_period_damping"]
     nz_a = n_alpha_g_per_rad(a, b, names, speed, g) if pitch_plane else float("nan")
     fig("n_alpha", nz_a)
-    if len(sp) == 1 and sp[0].eigenvalue.imag:
-        m = sp[0]
-        wn, zeta = m.natural_frequency_rps, m.damping_ratio
-        ident.append(f"short period: {_ev(m.eigenvalue)}, oscillatory pair [{_top(m)}]")
-    elif len(sp_roots) == 2 and all(r.real < 0 for r in sp_roots):
-        wn, zeta = _equivalent([complex(r) for r in sp_roots])
-        ident.append(f"short period: two real roots {', '.join(_ev(r) for r in sp_roots)} [alpha and q]: "
-                     f"an overdamped equivalent second-order mode")
-    else:
-        wn = zeta = float("nan")
-        ident.append("short period: not identifiable as a mode ("
-                     + (", ".join(_ev(r) for r in sp_roots) or "no alpha-q root") + ")")
+    wn, zeta, how = short_period(sp)
+    ident.append(how)
     unstable_sp = any(r.real > 0 for r in sp_roots)
     cap = wn ** 2 / nz_a if np.isfinite(wn) and nz_a > 0 else float("nan")
     fig("short_period_frequency", wn)
@@ -573,6 +563,23 @@ def envelope_qualities(points, categories=CATEGORIES, requirements=DEFAULT_REQUI
     """[(TrimPoint, {category: Qualities} or None)] for trim points (e.g. :func:`level_flight_trims`)."""
     req = requirements if isinstance(requirements, dict) else load_requirements(requirements)
     return [(p, assess_operating_point(p.model, p.x, p.u, categories, req) if p.converged else None) for p in points]
+
+
+def short_period(sp) -> tuple:
+    """(natural frequency rad/s, damping ratio, how it was identified) of the short period from its modes
+    (:func:`hsct_sim.analysis.modes.modes` named "short period"): an oscillatory pair as it is; two stable real
+    roots as the overdamped equivalent second-order mode (wn = sqrt(s1 s2), zeta = -(s1 + s2) / (2 wn)); NaN
+    otherwise.  The one definition the qualities and the sweep's ``sp_wn_rps`` use."""
+    roots = [m.eigenvalue for m in sp if m.eigenvalue.imag] or [m.eigenvalue for m in sp]
+    if len(sp) == 1 and sp[0].eigenvalue.imag:
+        m = sp[0]
+        return m.natural_frequency_rps, m.damping_ratio, f"short period: {_ev(m.eigenvalue)}, oscillatory pair [{_top(m)}]"
+    if len(roots) == 2 and all(r.real < 0 for r in roots):
+        wn, zeta = _equivalent([complex(r) for r in roots])
+        return wn, zeta, (f"short period: two real roots {', '.join(_ev(r) for r in roots)} [alpha and q]: "
+                          f"an overdamped equivalent second-order mode")
+    return float("nan"), float("nan"), ("short period: not identifiable as a mode ("
+                                        + (", ".join(_ev(r) for r in roots) or "no alpha-q root") + ")")
 
 
 def sweep_point_metrics(model, trim_result, linear_model=None) -> dict:

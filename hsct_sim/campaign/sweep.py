@@ -20,6 +20,7 @@ import numpy as np
 from ..analysis.cases import trim_request
 from ..analysis.linearize import linearize
 from ..analysis.modes import modes
+from ..analysis.qualities import short_period
 from ..analysis.trim import trim
 from ..core.config_io import check_keys
 from ..core.tables import DataFileError
@@ -94,9 +95,12 @@ def point_metrics(model, result, lm) -> dict:
     """Modal figures of a trimmed point: short period, phugoid, Dutch roll (wn rad/s, zeta), roll and spiral tau (s)."""
     out = dict.fromkeys(MODE_FIGURES, np.nan)
     found = {}
-    for m in modes(lm):
+    found_all = modes(lm)
+    for m in found_all:
         found.setdefault(m.name, m)
-    for key, name in (("sp", "short period"), ("phugoid", "phugoid"), ("dr", "dutch roll")):
+    # The short period as the flying qualities define it (two real roots: the equivalent second-order mode).
+    out["sp_wn_rps"], out["sp_zeta"], _ = short_period([m for m in found_all if m.name == "short period"])
+    for key, name in (("phugoid", "phugoid"), ("dr", "dutch roll")):
         if name in found and np.isfinite(found[name].period_s):
             out[f"{key}_wn_rps"], out[f"{key}_zeta"] = found[name].natural_frequency_rps, found[name].damping_ratio
     for key, name in (("roll_tau_s", "roll"), ("spiral_tau_s", "spiral")):
@@ -140,9 +144,13 @@ def run_points(spec: CampaignSpec, indices) -> tuple:
             continue
         o = result.outputs
         lm = point_linear_model(spec, model, result.x, result.u)
-        row.update(mach=float(o["mach"]), h_ft=float(result.x[6]), vt_fps=float(o["vt_fps"]),
-                   alpha_deg=float(o["alpha_rad"]) * _DEG, theta_deg=float(result.x[10]) * _DEG,
-                   static_margin_pmac=static_margin_pmac(model, result.x, result.u), **point_metrics(model, result, lm))
+        achieved = {"mach": float(o["mach"]), "h_ft": float(result.x[6])}
+        # A grid variable's column is the grid's value exactly (the trim meets it to its tolerance: Mach
+        # 0.600000000000011 is the same point); the others are the trim's.
+        row.update({k: v for k, v in achieved.items() if k not in point})
+        row.update(vt_fps=float(o["vt_fps"]), alpha_deg=float(o["alpha_rad"]) * _DEG,
+                   theta_deg=float(result.x[10]) * _DEG, static_margin_pmac=static_margin_pmac(model, result.x, result.u),
+                   **point_metrics(model, result, lm))
         row.update({f"trim_{n}": float(v) for n, v in zip(model.input_names, result.u)})
         if extra is not None:
             row.update({f"q_{k}": float(v) for k, v in extra(model, result, lm).items()})
