@@ -22,3 +22,28 @@ def test_point_zero_short_period_is_the_qualities_one_and_the_grid_value_is_exac
     # The same definition; the qualities' model is put in radians first (round-off apart).
     assert np.isfinite(row["sp_wn_rps"]) and np.isclose(row["sp_wn_rps"], row["q_short_period_frequency"], rtol=1e-9)
     assert np.isclose(row["sp_zeta"], row["q_short_period_damping_ratio"], rtol=1e-9) and row["sp_zeta"] >= 1.0
+
+
+def test_results_parquet_carries_every_columns_unit(tmp_path):
+    """Units were only name suffixes, none for the q_* and trim_* columns: each is in its Arrow field metadata."""
+    import pyarrow.parquet as pq
+
+    from hsct_sim.campaign.runner import run_campaign
+    from hsct_sim.campaign.spec import parse_campaign
+    from hsct_sim.campaign.units import column_unit
+    raw = {"kind": "sweep", "name": "units_test", "vehicle": "refh", "mass": {"mass_set": "M01"},
+           "flags": {"rigid": False, "tlimit": True, "rotation": False},
+           "trim": {"option": "report_level", "targets": {"gamma_deg": 0.0, "psi_deg": 0.0}},
+           "grid": {"mach": [0.9], "h_ft": [30000.0]}, "linmod": {"preferred": True, "degrees": True},
+           "batch_size": 1, "point_metrics": "hsct_sim.analysis.qualities:sweep_point_metrics"}
+    spec = parse_campaign(raw, "units.yaml")
+    out = run_campaign(spec, tmp_path / "u", workers=1)
+    schema = pq.read_schema(out)
+    unit = {f.name: (f.metadata or {}).get(b"unit", b"").decode() for f in schema}
+    assert unit["q_short_period_frequency"] == "rad/s" and unit["q_cap"] == "1/(g s^2)"
+    assert unit["trim_DSTAB"] == "deg" and unit["trim_PLA1"] == "deg"
+    assert unit["h_ft"] == "ft" and unit["sp_wn_rps"] == "rad/s" and unit["mach"] == "-" and unit["sp_zeta"] == "-"
+    assert unit["static_margin_pmac"] == "% MAC" and unit["status"] == ""
+    assert all(unit[n] for n in schema.names if n.startswith(("q_", "trim_"))), \
+        [n for n in schema.names if n.startswith(("q_", "trim_")) and not unit[n]]
+    assert column_unit("q_level_short_period_cap_A", {}) == "-"

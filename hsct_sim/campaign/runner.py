@@ -27,6 +27,7 @@ import pyarrow.parquet as pq
 import yaml
 
 from .spec import CampaignSpec, parse_campaign
+from .units import with_units
 
 RAY_TASK_RETRIES = 5
 SPEC_NAME = "campaign.yaml"
@@ -185,8 +186,16 @@ def merge(spec: CampaignSpec, folder) -> Path:
         raise CampaignError(f"{folder}: {len(missing)} runs missing (first {missing[:5]}), {dup} duplicated; "
                             "--resume runs the missing batches")
     out = folder / RESULTS_NAME
-    _write(table, out)
+    _write(with_units(table, _input_units(spec) if any(n.startswith("trim_") for n in table.column_names) else {}),
+           out)
     return out
+
+
+def _input_units(spec: CampaignSpec) -> dict:
+    """{input: unit} of a sweep's vehicle (its ``trim_<input>`` columns)."""
+    from .sweep import point_model
+    model = point_model(spec, spec.grid_point(0))
+    return dict(zip(model.input_names, model.input_units))
 
 
 def extra_table(spec: CampaignSpec, folder) -> pa.Table:
