@@ -39,10 +39,15 @@ def column_unit(name: str, input_units: dict) -> str | None:
     return None
 
 
-def with_units(table: pa.Table, input_units: dict) -> pa.Table:
-    """``table`` with each column's unit in its field metadata (``{b"unit": ...}``)."""
+def schema_with_units(schema: pa.Schema, input_units: dict) -> pa.Schema:
+    """``schema`` with each column's unit in its field metadata (``{b"unit": ...}``)."""
     fields = []
-    for field in table.schema:
+    for field in schema:
         unit = column_unit(field.name, input_units)
         fields.append(field.with_metadata({**(field.metadata or {}), b"unit": unit.encode()}) if unit else field)
-    return table.cast(pa.schema(fields, metadata=table.schema.metadata))
+    return pa.schema(fields, metadata=schema.metadata)
+
+
+def with_units(table: pa.Table, input_units: dict) -> pa.Table:
+    """``table`` with each column's unit in its field metadata (:func:`schema_with_units`)."""
+    return table.cast(schema_with_units(table.schema, input_units))
