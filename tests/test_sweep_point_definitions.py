@@ -47,3 +47,21 @@ def test_results_parquet_carries_every_columns_unit(tmp_path):
     assert all(unit[n] for n in schema.names if n.startswith(("q_", "trim_"))), \
         [n for n in schema.names if n.startswith(("q_", "trim_")) and not unit[n]]
     assert column_unit("q_level_short_period_cap_A", {}) == "-"
+    # The linear models: list columns, not YAML text (queryable as they are), read back whole.
+    import pyarrow as pa
+
+    from hsct_sim.campaign.runner import extra_table
+    from hsct_sim.campaign.sweep import entry_of, point_linear_model
+    extra = extra_table(spec, tmp_path / "u")
+    assert extra.schema.field("model_A").type == pa.list_(pa.list_(pa.float64()))
+    assert extra.schema.field("model_state_names").type == pa.list_(pa.string())
+    (row,) = extra.to_pylist()
+    entry = entry_of(row)
+    model = point_model_of(spec)
+    lm = point_linear_model(spec, model, np.array(entry["x"]), np.array(entry["u"]))
+    assert np.array_equal(np.array(entry["model"]["A"]), lm.A) and entry["point"] == spec.grid_point(0)
+
+
+def point_model_of(spec):
+    from hsct_sim.campaign.sweep import point_model
+    return point_model(spec, spec.grid_point(0))

@@ -12,7 +12,6 @@ import json
 from pathlib import Path
 
 import numpy as np
-import yaml
 
 from ..analysis.linearize import LinearModel
 
@@ -21,7 +20,8 @@ _MAT_NAMES = ("state_names", "input_names", "output_names", "state_units", "inpu
 
 def database(spec, rows: list, extra_rows: list) -> dict:
     """{name, grid, points: [...], failed: [{index, point, reason}]} from a sweep's results."""
-    entries = {r["index"]: yaml.safe_load(r["entry"]) for r in extra_rows}
+    from .sweep import entry_of
+    entries = {r["index"]: entry_of(r) for r in extra_rows}
     by_index = {r["index"]: r for r in rows}
     points, failed = [], []
     for i in range(spec.size):

@@ -50,9 +50,9 @@ def execute_batch(raw: dict, source: str, base_dir: str, indices) -> tuple:
     if spec.kind == "montecarlo":
         from .montecarlo import run_batch
         return run_batch(spec, indices)
-    from .sweep import run_points
+    from .sweep import entry_row, run_points
     rows, entries = run_points(spec, indices)
-    return rows, [{"index": e["index"], "entry": yaml.safe_dump(e)} for e in entries if e is not None]
+    return rows, [entry_row(e) for e in entries if e is not None]
 
 
 def _batch_path(folder: Path, b: int, extra: bool = False) -> Path:

@@ -14,6 +14,7 @@ for :mod:`hsct_sim.analysis.qualities`.
 from __future__ import annotations
 
 import importlib
+import json
 
 import numpy as np
 
@@ -123,6 +124,27 @@ def columns(spec: CampaignSpec, input_names) -> list:
     return (["index", "status", "reason"] + list(spec.grid) + ["iterations", "mach", "h_ft", "vt_fps", "alpha_deg",
             "theta_deg", "weight_lbf", "xcg_pmac", "static_margin_pmac"] + list(MODE_FIGURES)
             + [f"trim_{n}" for n in input_names])
+
+
+def entry_row(entry: dict) -> dict:
+    """A grid point's linear model as one row of the sweep's extra Parquet file: list columns (queryable from
+    duckdb, polars, pyarrow: ``model_A`` is a list of rows of A) rather than a YAML text; :func:`entry_of` reads it
+    back.  The model's ``meta`` (free-form) stays a JSON text."""
+    model = dict(entry["model"])
+    row = {"index": int(entry["index"]), "x": entry["x"], "u": entry["u"], "input_names": entry["input_names"],
+           "state_names": entry["state_names"], "point_json": json.dumps(entry["point"]),
+           "model_meta_json": json.dumps(model.pop("meta", {})), "model_formulation": model.pop("formulation")}
+    row.update({f"model_{k}": v for k, v in model.items()})
+    return row
+
+
+def entry_of(row: dict) -> dict:
+    """The entry (index, point, x, u, names, model dict) of an :func:`entry_row` row."""
+    model = {k[6:]: v for k, v in row.items() if k.startswith("model_") and k not in ("model_meta_json",
+                                                                                     "model_formulation")}
+    model.update(meta=json.loads(row["model_meta_json"]), formulation=row["model_formulation"])
+    return {"index": row["index"], "point": json.loads(row["point_json"]), "x": row["x"], "u": row["u"],
+            "input_names": row["input_names"], "state_names": row["state_names"], "model": model}
 
 
 def run_points(spec: CampaignSpec, indices) -> tuple:
