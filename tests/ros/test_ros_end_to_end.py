@@ -114,8 +114,9 @@ def test_check_case_through_the_launcher_equals_the_library(tmp_path, domain_id)
     assert len(msgs["/hsct/vehicle_info"]) == 1
     assert min(m.log_ns for m in log.messages) > 1_600_000_000 * 10 ** 9      # receive time, not 1970
     assert record_time_history(lib, load_scenario("yaw_doublet"), tmp_path / "lib", clock=True, commands=True).ok
-    # ... but the run's service events (the controller's reset), which a library run has none of
-    assert set(read_log(tmp_path / "lib").topics.items()) == set(log.topics.items()) - {(t, T.TYPES[t]) for t in (T.EVENTS, T.RUN_FINISHED, T.RESULTS_WRITTEN)}
+    # ... but the run's service events (the controller's reset) and its end, which a library run has none of
+    run_only = {(t, T.TYPES[t]) for t in (T.EVENTS, T.RUN_FINISHED, T.RESULTS_WRITTEN)}
+    assert set(read_log(tmp_path / "lib").topics.items()) == set(log.topics.items()) - run_only
 
 
 def test_real_time_controller_commands_reach_the_dynamics(nodes, client):
