@@ -44,6 +44,9 @@ def test_bag_has_the_offered_qos_the_run_configuration_its_trims_and_no_late_fin
     res = client.call(Trim, "trim", Trim.Request(option="straight_level", target_names=list(CRUISE),
                                                  target_values=list(CRUISE.values()), apply=True))
     assert res.success and res.applied, res.message
+    # Paused by the user (start_paused): it stays paused after the trim, and says so.
+    client.wait_for(lambda: states and states[-1].epoch == res.epoch, 20, "the state after the trim")
+    assert states[-1].paused and "trim applied" in states[-1].status_message, states[-1].status_message
     assert client.call(Trigger, "sim/resume", Trigger.Request()).success
     client.wait_for(lambda: states and states[-1].epoch == res.epoch and "stopped at" in states[-1].status_message,
                     60, "the run to stop at stop_at_s")
@@ -77,3 +80,10 @@ def test_bag_has_the_offered_qos_the_run_configuration_its_trims_and_no_late_fin
     # The paused final state keeps the time it first came, not the recorder's stop 3 s later.
     last = max((m for m in log.messages if m.topic == T.FLIGHT_STATE), key=lambda m: m.log_ns)
     assert last.log_ns < paused_wall_ns + 1e9, (last.log_ns - paused_wall_ns) / 1e9
+    # Stopped at stop_at_s, a trim with apply restarts the run at t = 0 and it goes on (it used to stay paused
+    # with an empty status, and a controller waiting for it hung).
+    again = client.call(Trim, "trim", Trim.Request(option="straight_level", target_names=list(CRUISE),
+                                                   target_values=list(CRUISE.values()), apply=True))
+    assert again.applied
+    client.wait_for(lambda: states[-1].epoch == again.epoch and states[-1].sim_time_s > 0.5, 60,
+                    "the run going on after the trim")
