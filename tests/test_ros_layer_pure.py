@@ -238,3 +238,14 @@ def test_shipped_launch_configurations_put_the_controller_on_sim_time():
         sections = node_sections(resolve(name))
         assert sections["controller"].get("use_sim_time") is True, name
         assert not sections["dynamics"].get("use_sim_time") and not sections.get("recorder", {}).get("use_sim_time")
+
+
+def test_service_inputs_carry_no_degree_suffix():
+    """Issue 25: Qualities.srv still said u0_deg for inputs that are not all degrees (a rocket's TAU is in %);
+    the other services dropped the suffix in hsct_msgs 0.2.  No float array of inputs in a .srv says _deg."""
+    import re
+    srv = Path(__file__).resolve().parents[1] / "hsct_msgs_py" / "srv"
+    for path in sorted(srv.glob("*.srv")):
+        fields = re.findall(r"^float64\[\]\s+(\w+)", path.read_text(), re.M)
+        assert not [f for f in fields if f.endswith("_deg") and f.startswith(("u", "input", "fixed_input"))], path.name
+    assert re.search(r"^float64\[\] u0\b", (srv / "Qualities.srv").read_text(), re.M)

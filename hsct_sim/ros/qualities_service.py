@@ -3,7 +3,7 @@
 Served by the node's analysis helper node, next to ``trim`` and ``linearize``, one analysis at a time; the
 figures and Levels are :func:`hsct_sim.analysis.qualities.assess_operating_point`'s, through
 :func:`hsct_sim.ros.analysis_services.run_qualities`.  Operating point: the running simulation's state and
-inputs (``""``/``"current"``), ``"given"`` x0/u0_deg, or the last converged ``"trim"``.
+inputs (``""``/``"current"``), ``"given"`` x0/u0, or the last converged ``"trim"``.
 """
 from __future__ import annotations
 
@@ -22,7 +22,7 @@ def register_qualities(node):
 
 def handle(node, req, res):
     try:
-        x0, u0 = node.operating_point(req.operating_point, req.x0, req.u0_deg)
+        x0, u0 = node.operating_point(req.operating_point, req.x0, req.u0)
         with node.analysis_lock:
             out = analysis.run_qualities(node.model, x0, u0, req.category)
     except analysis.AnalysisError as exc:

@@ -44,7 +44,7 @@ def test_qualities_service_equals_the_library(nodes, client):
     assert r.success and r.category == "B"
     assert r.figure_values[list(r.figure_names).index("cap")] == pytest.approx(lib.value("cap"), rel=1e-12)
     for req, text in ((Qualities.Request(category="D"), "category"),
-                      (Qualities.Request(operating_point="given", x0=[1.0], u0_deg=[0.0]), "wrong size"),
+                      (Qualities.Request(operating_point="given", x0=[1.0], u0=[0.0]), "wrong size"),
                       (Qualities.Request(operating_point="somewhere"), "operating_point")):
         bad = client.call(Qualities, "qualities", req)
         assert not bad.success and text in bad.message, (text, bad.message)
