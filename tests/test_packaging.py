@@ -99,7 +99,7 @@ def test_package_xml_and_setup_py_agree():
         key = PIP_TO_ROSDEP[name(req)]
         assert key is None or key in tests, f"test extra {req}: package.xml has no test_depend {key}"
     optional = {"ray": "python3-ray", "pyarrow": "python3-pyarrow", "control": "python-control-pip",
-                "foxglove-sdk": "python3-foxglove-sdk-pip"}
+                "foxglove-sdk": "python3-foxglove-sdk-pip", "websockets": "python3-websockets"}
     for extra in ("campaign", "foxglove"):
         for req in extras[extra]:
             assert optional[name(req)] not in execs, f"{req} is optional in setup.py but an exec_depend"
