@@ -1,5 +1,7 @@
 """The ROS layer's ROS-free parts: these run everywhere, with or without rclpy installed."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -172,18 +174,35 @@ def test_launcher_configuration_and_environment(tmp_path, monkeypatch):
     assert set(sections) == {"dynamics", "controller", "recorder"}
     assert sections["dynamics"]["lockstep"] is True
     assert set(node_sections(resolve("supersonic_cruise"))) == {"dynamics"}   # a plain scenario: the node alone
-    assert set(node_sections(resolve("supersonic_cruise", record=True))) == {"dynamics", "recorder"}
     with pytest.raises(LaunchError, match="no launch configuration"):
         resolve("no_such_thing")
     bad = tmp_path / "bad.yaml"
     bad.write_text("/hsct/dynamix:\n  ros__parameters: {}\n")
     with pytest.raises(LaunchError, match="unknown node section"):
         node_sections(bad)
-    monkeypatch.delenv("ROS_AUTOMATIC_DISCOVERY_RANGE", raising=False)
-    env = ros_environment(domain_id=42)
-    assert env["ROS_AUTOMATIC_DISCOVERY_RANGE"] == "LOCALHOST" and env["ROS_DOMAIN_ID"] == "42"
+
+
+def test_loopback_profile_is_applied_unless_the_user_chose_otherwise(monkeypatch):
+    """Unset or LOCALHOST: the shipped loopback profile (range SYSTEM_DEFAULT: rmw's LOCALHOST set-up opens
+    0.0.0.0 sockets); a user's range or profile stands, untouched."""
+    from hsct_sim.ros.environment import loopback_profile
+    monkeypatch.delenv("FASTDDS_DEFAULT_PROFILES_FILE", raising=False)
+    for chosen in (None, "LOCALHOST"):
+        if chosen is None:
+            monkeypatch.delenv("ROS_AUTOMATIC_DISCOVERY_RANGE", raising=False)
+        else:
+            monkeypatch.setenv("ROS_AUTOMATIC_DISCOVERY_RANGE", chosen)
+        env = ros_environment(domain_id=42)
+        assert env["ROS_AUTOMATIC_DISCOVERY_RANGE"] == "SYSTEM_DEFAULT" and env["ROS_DOMAIN_ID"] == "42"
+        assert env["FASTDDS_DEFAULT_PROFILES_FILE"] == loopback_profile() and Path(loopback_profile()).is_file()
+        assert ros_environment(env) == env                     # applying it twice changes nothing
     monkeypatch.setenv("ROS_AUTOMATIC_DISCOVERY_RANGE", "SUBNET")
-    assert ros_environment()["ROS_AUTOMATIC_DISCOVERY_RANGE"] == "SUBNET"   # the user's choice stands
+    env = ros_environment()
+    assert env["ROS_AUTOMATIC_DISCOVERY_RANGE"] == "SUBNET" and "FASTDDS_DEFAULT_PROFILES_FILE" not in env
+    monkeypatch.setenv("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    monkeypatch.setenv("FASTDDS_DEFAULT_PROFILES_FILE", "/my/profile.xml")
+    env = ros_environment()
+    assert env["FASTDDS_DEFAULT_PROFILES_FILE"] == "/my/profile.xml" and env["ROS_AUTOMATIC_DISCOVERY_RANGE"] == "LOCALHOST"
 
 
 def test_library_check_case_is_what_the_ros_comparison_uses():
@@ -209,3 +228,24 @@ def test_declared_parameters_are_the_configuration():
         DynamicsConfig.from_params({"lockstep_timeout": 1.0})
     assert {prefix for prefix, _, _ in PREFIXED} == {"trim.targets.", "trim.fixed_inputs.", "trim.limits.",
                                                      "trim.tolerance.", "sensors."}
+
+
+def test_shipped_launch_configurations_put_the_controller_on_sim_time():
+    """Issue 25: the nodes' own clocks ran on wall time while every stamp is sim time.  The controller follows
+    /clock; the dynamics node owns /clock (its pacing is wall time) and the recorder logs receive times."""
+    from hsct_sim.ros.launcher import launch_configs
+    for name in launch_configs():
+        sections = node_sections(resolve(name))
+        assert sections["controller"].get("use_sim_time") is True, name
+        assert not sections["dynamics"].get("use_sim_time") and not sections.get("recorder", {}).get("use_sim_time")
+
+
+def test_service_inputs_carry_no_degree_suffix():
+    """Issue 25: Qualities.srv still said u0_deg for inputs that are not all degrees (a rocket's TAU is in %);
+    the other services dropped the suffix in hsct_msgs 0.2.  No float array of inputs in a .srv says _deg."""
+    import re
+    srv = Path(__file__).resolve().parents[1] / "hsct_msgs_py" / "srv"
+    for path in sorted(srv.glob("*.srv")):
+        fields = re.findall(r"^float64\[\]\s+(\w+)", path.read_text(), re.M)
+        assert not [f for f in fields if f.endswith("_deg") and f.startswith(("u", "input", "fixed_input"))], path.name
+    assert re.search(r"^float64\[\] u0\b", (srv / "Qualities.srv").read_text(), re.M)

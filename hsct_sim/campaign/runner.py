@@ -33,6 +33,7 @@ import yaml
 from ..core.config_io import InputWarning, parse_yaml
 from ..core.tables import DataFileError
 from .spec import CampaignSpec, changed_inputs, parse_campaign
+from .units import schema_with_units
 
 RAY_TASK_RETRIES = 5
 SPEC_NAME = "campaign.yaml"
@@ -58,9 +59,9 @@ def execute_batch(raw: dict, source: str, base_dir: str, indices) -> tuple:
     if spec.kind == "montecarlo":
         from .montecarlo import run_batch
         return run_batch(spec, indices)
-    from .sweep import run_points
+    from .sweep import entry_row, run_points
     rows, entries = run_points(spec, indices)
-    return rows, [{"index": e["index"], "entry": yaml.safe_dump(e)} for e in entries if e is not None]
+    return rows, [entry_row(e) for e in entries if e is not None]
 
 
 def _batch_path(folder: Path, b: int, extra: bool = False) -> Path:
@@ -264,6 +265,7 @@ def merge(spec: CampaignSpec, folder) -> Path:
     paths = batch_files(spec, folder)
     schema = pa.unify_schemas([pq.read_schema(p) for p in paths], promote_options="default")
     out = folder / RESULTS_NAME
+    schema = schema_with_units(schema, _input_units(spec) if any(n.startswith("trim_") for n in schema.names) else {})
     tmp = out.with_name(f".{out.name}.{os.getpid()}.tmp")
     with pq.ParquetWriter(tmp, schema) as writer:
         for p in paths:
@@ -278,6 +280,13 @@ def _conform(table: pa.Table, schema: pa.Schema) -> pa.Table:
         return table
     return pa.Table.from_arrays([table[f.name].cast(f.type) if f.name in table.column_names
                                  else pa.nulls(table.num_rows, f.type) for f in schema], schema=schema)
+
+
+def _input_units(spec: CampaignSpec) -> dict:
+    """{input: unit} of a sweep's vehicle (its ``trim_<input>`` columns)."""
+    from .sweep import point_model
+    model = point_model(spec, spec.grid_point(0))
+    return dict(zip(model.input_names, model.input_units))
 
 
 def extra_table(spec: CampaignSpec, folder) -> pa.Table:

@@ -14,12 +14,14 @@ for :mod:`hsct_sim.analysis.qualities`.
 from __future__ import annotations
 
 import importlib
+import json
 
 import numpy as np
 
 from ..analysis.cases import trim_request
 from ..analysis.linearize import linearize
 from ..analysis.modes import modes
+from ..analysis.qualities import short_period
 from ..analysis.trim import trim
 from ..core.config_io import check_keys, flag
 from ..core.tables import DataFileError
@@ -95,9 +97,12 @@ def point_metrics(model, result, lm) -> dict:
     """Modal figures of a trimmed point: short period, phugoid, Dutch roll (wn rad/s, zeta), roll and spiral tau (s)."""
     out = dict.fromkeys(MODE_FIGURES, np.nan)
     found = {}
-    for m in modes(lm):
+    found_all = modes(lm)
+    for m in found_all:
         found.setdefault(m.name, m)
-    for key, name in (("sp", "short period"), ("phugoid", "phugoid"), ("dr", "dutch roll")):
+    # The short period as the flying qualities define it (two real roots: the equivalent second-order mode).
+    out["sp_wn_rps"], out["sp_zeta"], _ = short_period([m for m in found_all if m.name == "short period"])
+    for key, name in (("phugoid", "phugoid"), ("dr", "dutch roll")):
         if name in found and np.isfinite(found[name].period_s):
             out[f"{key}_wn_rps"], out[f"{key}_zeta"] = found[name].natural_frequency_rps, found[name].damping_ratio
     for key, name in (("roll_tau_s", "roll"), ("spiral_tau_s", "spiral")):
@@ -122,6 +127,27 @@ def columns(spec: CampaignSpec, input_names) -> list:
             + [f"trim_{n}" for n in input_names])
 
 
+def entry_row(entry: dict) -> dict:
+    """A grid point's linear model as one row of the sweep's extra Parquet file: list columns (queryable from
+    duckdb, polars, pyarrow: ``model_A`` is a list of rows of A) rather than a YAML text; :func:`entry_of` reads it
+    back.  The model's ``meta`` (free-form) stays a JSON text."""
+    model = dict(entry["model"])
+    row = {"index": int(entry["index"]), "x": entry["x"], "u": entry["u"], "input_names": entry["input_names"],
+           "state_names": entry["state_names"], "point_json": json.dumps(entry["point"]),
+           "model_meta_json": json.dumps(model.pop("meta", {})), "model_formulation": model.pop("formulation")}
+    row.update({f"model_{k}": v for k, v in model.items()})
+    return row
+
+
+def entry_of(row: dict) -> dict:
+    """The entry (index, point, x, u, names, model dict) of an :func:`entry_row` row."""
+    model = {k[6:]: v for k, v in row.items() if k.startswith("model_") and k not in ("model_meta_json",
+                                                                                     "model_formulation")}
+    model.update(meta=json.loads(row["model_meta_json"]), formulation=row["model_formulation"])
+    return {"index": row["index"], "point": json.loads(row["point_json"]), "x": row["x"], "u": row["u"],
+            "input_names": row["input_names"], "state_names": row["state_names"], "model": model}
+
+
 def run_points(spec: CampaignSpec, indices) -> tuple:
     """(rows, database entries) of the grid points ``indices``; an entry is None for a point that did not trim."""
     extra = _extra_metrics(spec)
@@ -141,9 +167,13 @@ def run_points(spec: CampaignSpec, indices) -> tuple:
             continue
         o = result.outputs
         lm = point_linear_model(spec, model, result.x, result.u)
-        row.update(mach=float(o["mach"]), h_ft=float(result.x[6]), vt_fps=float(o["vt_fps"]),
-                   alpha_deg=float(o["alpha_rad"]) * _DEG, theta_deg=float(result.x[10]) * _DEG,
-                   static_margin_pmac=static_margin_pmac(model, result.x, result.u), **point_metrics(model, result, lm))
+        achieved = {"mach": float(o["mach"]), "h_ft": float(result.x[6])}
+        # A grid variable's column is the grid's value exactly (the trim meets it to its tolerance: Mach
+        # 0.600000000000011 is the same point); the others are the trim's.
+        row.update({k: v for k, v in achieved.items() if k not in point})
+        row.update(vt_fps=float(o["vt_fps"]), alpha_deg=float(o["alpha_rad"]) * _DEG,
+                   theta_deg=float(result.x[10]) * _DEG, static_margin_pmac=static_margin_pmac(model, result.x, result.u),
+                   **point_metrics(model, result, lm))
         row.update({f"trim_{n}": float(v) for n, v in zip(model.input_names, result.u)})
         if extra is not None:
             row.update({f"q_{k}": float(v) for k, v in extra(model, result, lm).items()})

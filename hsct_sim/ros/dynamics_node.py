@@ -10,7 +10,7 @@ Topics (relative to the node namespace, default ``/hsct``)::
              accelerometers (hsct_msgs/Accelerometers)    engines (hsct_msgs/EngineState)
              imu/cg, imu/<sensor> (sensor_msgs/Imu)       odometry (nav_msgs/Odometry)
              /tf, /tf_static (tf2_msgs/TFMessage)          controls/applied (hsct_msgs/NamedInputs)
-             mass (geometry_msgs/InertiaStamped: mass, CG, inertia now, SI)
+             mass (geometry_msgs/InertiaStamped: mass, CG, inertia now, SI)   fix (sensor_msgs/NavSatFix)
              vehicle_info (hsct_msgs/VehicleInfo, transient local)
   subscribes controls/surfaces (hsct_msgs/SurfaceCommand)  controls/throttle (hsct_msgs/ThrottleCommand)
              controls/named (hsct_msgs/NamedInputs)
@@ -31,7 +31,8 @@ Lockstep (``lockstep: true``), the contract a controller relies on (also in Surf
   odometry, tf, mass), computed with the inputs held from the step before, and only then waits;
 * the command for the step starting at t carries ``header.stamp`` = t (within half a step); the
   step goes ahead when the surface and (for a powered vehicle) throttle commands for t are in,
-  or after ``lockstep_timeout_s`` of wall time with the held ones (counted, warned);
+  or after ``lockstep_timeout_s`` of wall time with the held ones (counted, warned); before the first
+  command since the start or a reset it waits without a time-out (no step before a controller is there);
 * ``controls/applied`` stamped t is then published: the inputs integrated from t to t + dt;
 * a command stamped for a later step (early) is rejected whole, a command stamped for an earlier
   step (late) is applied to the held inputs but does not release the step; both are counted in
@@ -45,6 +46,7 @@ Run: ``dynamics_node --ros-args --params-file config/ros/yaw_doublet.yaml``
 from __future__ import annotations
 
 import collections
+import json
 import sys
 import threading
 import time
@@ -62,9 +64,9 @@ from hsct_msgs.srv import Linearize, Reset, SetRealTimeFactor, Step, Trim  # noq
 from nav_msgs.msg import Odometry  # noqa: E402
 from rclpy.executors import SingleThreadedExecutor  # noqa: E402
 from rclpy.node import Node  # noqa: E402
-from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy  # noqa: E402
 from rosgraph_msgs.msg import Clock  # noqa: E402
-from sensor_msgs.msg import Imu  # noqa: E402
+from sensor_msgs.msg import Imu, NavSatFix  # noqa: E402
+from std_msgs.msg import String  # noqa: E402
 from std_srvs.srv import Trigger  # noqa: E402
 from tf2_msgs.msg import TFMessage  # noqa: E402
 
@@ -76,18 +78,24 @@ from . import analysis_services as analysis  # noqa: E402
 from . import conversion as messages  # noqa: E402
 from .command_checks import CommandRejected, InputLimits, validate  # noqa: E402
 from .config import PARAMETERS, PREFIXED, ConfigError, DynamicsConfig  # noqa: E402
-from .node_base import ConfiguredNode  # noqa: E402
+from .node_base import ConfiguredNode, usage_if_asked  # noqa: E402
+from .qos import COMMAND_QOS, EVENTS_QOS, LATCHED_QOS, STREAM_QOS  # noqa: E402
 from .qualities_service import register_qualities  # noqa: E402
 
-# The history a free-running node keeps for a subscriber that lags (the recorder, writing each sample):
-# reliable delivery drops only what falls out of it, so it holds more than a check case's 801 steps.
-STREAM_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=5000, reliability=ReliabilityPolicy.RELIABLE)
-COMMAND_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=10, reliability=ReliabilityPolicy.RELIABLE)
-LATCHED_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1, reliability=ReliabilityPolicy.RELIABLE,
-                         durability=DurabilityPolicy.TRANSIENT_LOCAL)
 MAX_STEPS_PER_CALL = 100_000
 LAG_RESYNC_S = 0.25             # real time: a step later than this re-anchors the pacing (no catch-up burst)
 BEHIND_WARN_S = 10.0            # wall s between "behind real time" warnings
+HELD_REPUBLISH_S = 0.5         # wall s: a paused node, or one waiting for its first lockstep commands, repeats its state
+
+
+def _request_dict(req) -> dict:
+    """A service request's fields as JSON-able values."""
+    out = {}
+    for name in req.get_fields_and_field_types():
+        v = getattr(req, name)
+        out[name] = [float(a) if not isinstance(a, str) else a for a in v] if hasattr(v, "__len__") and \
+            not isinstance(v, str) else v
+    return out
 
 
 class _Group:
@@ -158,6 +166,7 @@ class DynamicsNode(ConfiguredNode):
         self._stop = False
         self._stopping = threading.Event()
         self.paused = bool(self.cfg.start_paused)
+        self._paused_by_stop = False
         self.rtf = float(self.cfg.real_time_factor)
         self.status_message = ""
         self.surfaces, self.throttle = _Group(), _Group()
@@ -172,6 +181,7 @@ class DynamicsNode(ConfiguredNode):
         self._published_k = -1
         self._post_pending = False
         self._waiting_logged = False
+        self._held_publish_wall = time.monotonic()
         self._rtf_window = collections.deque(maxlen=400)
         self._behind_warned = -BEHIND_WARN_S
         self._measured_rtf = 0.0
@@ -189,11 +199,13 @@ class DynamicsNode(ConfiguredNode):
         self.pub_tf_static = self.create_publisher(TFMessage, "/tf_static", LATCHED_QOS)
         self.pub_applied = self.create_publisher(NamedInputs, "controls/applied", qos)
         self.pub_mass = self.create_publisher(InertiaStamped, "mass", qos)
+        self.pub_fix = self.create_publisher(NavSatFix, "fix", qos)
         self.pub_info = self.create_publisher(VehicleInfo, "vehicle_info", LATCHED_QOS)
+        self.pub_events = self.create_publisher(String, "sim/events", EVENTS_QOS)
         self.pub_imu = [self.create_publisher(Imu, f"imu/{n}", qos) for n in ("cg",) + tuple(self.scenario.sensor_names)]
         by_topic = {T.CLOCK: self.pub_clock, T.FLIGHT_STATE: self.pub_state, T.ACCELEROMETERS: self.pub_accel,
                     T.ENGINES: self.pub_engines, T.ODOMETRY: self.pub_odom, T.TF: self.pub_tf,
-                    T.CONTROLS_APPLIED: self.pub_applied, T.MASS: self.pub_mass}
+                    T.CONTROLS_APPLIED: self.pub_applied, T.MASS: self.pub_mass, T.FIX: self.pub_fix}
         by_topic.update((T.imu_topic(n), pub) for n, pub in zip(("cg",) + tuple(self.scenario.sensor_names), self.pub_imu))
         # (publish-rate name, MessageFactory stream, publisher) of each streamed topic, in publishing order.
         self._streams = [(st.rate, i, by_topic[st.topic]) for i, st in enumerate(self.factory.streams)]
@@ -298,12 +310,12 @@ class DynamicsNode(ConfiguredNode):
                     if self._published_k != self.engine.k:      # the last step's outputs, like simulate's
                         self._publish()
                         self._published_k = self.engine.k
-                    self.paused = True
+                    self.paused = self._paused_by_stop = True
                     self.status_message = f"stopped at stop_at_s = {stop_at:g} s"
                     self.get_logger().info(self.status_message)
                 if self.paused:
                     now = time.monotonic()
-                    if now - last_idle_publish > 0.5:      # observers see 'paused' and the held state
+                    if now - last_idle_publish > HELD_REPUBLISH_S:      # observers see 'paused' and the held state
                         self._publish(force=True)
                         last_idle_publish = now
                     self._resync = True
@@ -372,19 +384,31 @@ class DynamicsNode(ConfiguredNode):
         return True
 
     def _lockstep_wait(self) -> bool:
-        """Wait a little for this step's commands; True: go ahead (ready, or timed out)."""
+        """Wait a little for this step's commands; True: go ahead (ready, or timed out).
+
+        Until the first command since the start or a reset no step is taken however long it takes (no
+        controller yet: stepping on would fly a run nobody commands, and the controller's reset would then
+        send /clock back); from then on a step waits at most ``lockstep_timeout_s``.
+        """
         now = time.monotonic()
-        if not self._waiting_logged and self.surfaces.stamp < 0 and self.throttle.stamp < 0:
+        first = self.surfaces.stamp < 0 and self.throttle.stamp < 0
+        if first and not self._waiting_logged:
             self._waiting_logged = True
             self.get_logger().info(f"lockstep: waiting for the first commands, stamped t = {self.engine.t:.3f} s "
-                                   f"(at most lockstep_timeout_s = {self.cfg.lockstep_timeout_s:g} s a step)")
-        if now < self._lockstep_deadline:
-            self._cv.wait(min(0.05, self._lockstep_deadline - now))
+                                   f"(no step before they come; then at most lockstep_timeout_s = "
+                                   f"{self.cfg.lockstep_timeout_s:g} s a step)")
+        if first and now - self._held_publish_wall > HELD_REPUBLISH_S:
+            self._publish(force=True, part="pre")     # a controller that joins late still sees the state to answer
+            self._held_publish_wall = now
+        if first or now < self._lockstep_deadline:
+            self._cv.wait(0.05 if first else min(0.05, self._lockstep_deadline - now))
             return self._commands_ready()
         self.lockstep_timeouts += 1
-        self._warn("timeout", f"lockstep: no command for t = {self.engine.t:.3f} s within "
-                              f"{self.cfg.lockstep_timeout_s:g} s; holding the last commands "
-                              f"({self.lockstep_timeouts} time-outs so far)")
+        n = self.lockstep_timeouts
+        if n & (n - 1) == 0:         # the 1st, 2nd, 4th, 8th, ...: a controller gone quiet does not flood the log
+            self.get_logger().warning(f"lockstep: no command for t = {self.engine.t:.3f} s within "
+                                      f"{self.cfg.lockstep_timeout_s:g} s; holding the last commands "
+                                      f"({n} time-outs so far; next warning at {2 * n})")
         return True
 
     def _commands_ready(self) -> bool:
@@ -498,7 +522,7 @@ class DynamicsNode(ConfiguredNode):
             with self._cv:
                 self.last_trim = (result["x"].copy(), result["u"].copy())
         if req.apply:
-            self._apply_trim(result, res)
+            self._apply_trim(result, res, req.option, _request_dict(req))
         self.get_logger().info(f"trim {req.option}: {res.message} in {time.perf_counter() - t0:.3f} s"
                                f"{' (applied)' if res.applied else ''}")
         return res
@@ -553,13 +577,18 @@ class DynamicsNode(ConfiguredNode):
             setattr(res, values_key, messages.doubles(list(d.values())))
         res.at_limits, res.ineffective = result["at_limits"], result["ineffective"]
 
-    def _apply_trim(self, result: dict, res):
+    def _apply_trim(self, result: dict, res, req_option: str = "", request: dict | None = None):
         """Reset the running simulation to a converged trim, at simulation time 0 (Trim.srv says so)."""
         if not res.converged:
             res.message += "; not applied (not converged)"
             return
         try:
-            self._reset_to(result["x"], result["u"], 0.0, pause=self.paused)
+            # A run stopped at stop_at_s restarts from the trim and goes on; one the user paused stays paused.
+            pause = self.paused and not self._paused_by_stop
+            self._reset_to(result["x"], result["u"], 0.0, pause=pause,
+                           event={"service": "trim", "option": req_option, "request": request})
+            if pause:
+                self.status_message = "paused (trim applied at t = 0; sim/resume to go on)"
             res.applied = True
             res.epoch = self.epoch
         except ValueError as exc:
@@ -600,16 +629,24 @@ class DynamicsNode(ConfiguredNode):
         res.x0, res.u0, res.y0 = (messages.doubles(lm[k]) for k in ("x0", "u0", "y0"))
         return res
 
-    def _reset_to(self, x, u, t0, pause):
+    def _reset_to(self, x, u, t0, pause, event: dict):
+        """Restart the run from (x, u) at t0; ``event`` (the service and its request) goes out on sim/events with
+        the state and inputs it restarts from, so a bag of the run has what reproduces it."""
         with self._cv:
             self.engine.reset(x, u, t0)
             self.epoch += 1
+            self._paused_by_stop = False
+            record = dict(event, epoch=self.epoch, time_s=float(t0), paused=bool(pause),
+                          state_names=list(self.model.state_names), state=[float(v) for v in self.engine.x[0]],
+                          input_names=list(self.model.input_names), inputs=[float(v) for v in self.engine.u])
+            self.pub_events.publish(String(data=json.dumps(record)))
             self.surfaces.clear()
             self.throttle.clear()
             self.lockstep_timeouts = self.late = 0      # Reset.srv: the stale-command counters restart
             self.paused = bool(pause)
             self.status_message = ""
             self._published_k = -1
+            self._waiting_logged = False
             self._resync = True
             self._rtf_window.clear()
             self._publish_latched()
@@ -650,7 +687,7 @@ class DynamicsNode(ConfiguredNode):
             elif vals.size:
                 idx, v = validate(self.limits, model.input_names, vals, "reset inputs")
                 u[idx] = v
-            self._reset_to(x, u, float(req.time_s), req.pause)
+            self._reset_to(x, u, float(req.time_s), req.pause, event={"service": "reset", "request": _request_dict(req)})
         except (ValueError, KeyError, analysis.AnalysisError, CommandRejected) as exc:
             res.success, res.message = False, str(exc)
             res.sim_time_s = self.engine.t
@@ -726,7 +763,15 @@ class DynamicsNode(ConfiguredNode):
         return res
 
 
+USAGE = ("dynamics_node",
+             "The hsct_sim dynamics node: integrates the vehicle model, publishes /clock, state, "
+             "accelerometers, engines, IMUs, odometry, fix and TF; takes surface and throttle commands; "
+             "serves trim, linearize, reset, pause, resume, step.")
+
+
 def main(argv=None) -> int:
+    if usage_if_asked(argv, *USAGE, PARAMETERS, PREFIXED):
+        return 0
     environment.restore_interrupt()
     return shutdown.run_node(DynamicsNode, argv, "dynamics node",
                              (ConfigError, analysis.AnalysisError, ValueError, KeyError, FileNotFoundError))

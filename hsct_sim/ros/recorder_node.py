@@ -9,10 +9,11 @@ topic's messages with the same header stamp (a paused node repeating its state, 
 keep only the last.  With ``foxglove_port`` > 0 it serves the same messages live over the Foxglove
 WebSocket protocol (:class:`hsct_sim.recording.foxglove_live.LiveServer`, on ``foxglove_host``, 127.0.0.1 by
 default).  On SIGINT or SIGTERM it takes in what DDS already holds for it (until nothing came for
-:data:`DRAIN_QUIET_S`, :data:`DRAIN_S` at most), closes the bag and exits 0 (within the 2 s every node has).  It
-writes nothing else: ``hsct-sim launch`` then writes the CSV, PNG,
-Rerun recording and summary from the closed bag, in its own process
-(:func:`hsct_sim.ros.run_results.write_results`, which does the same for a recorder started otherwise).
+:data:`DRAIN_QUIET_S`, :data:`DRAIN_S` at most), closes the bag and exits 0 (within the 2 s every node has).
+When the controller reports the run complete (``controller/finished``) it takes in the rest, closes the bag,
+writes the CSV, PNG, Rerun recording and summary from it (:func:`hsct_sim.ros.run_results.write_results`) and
+says so (``recorder/results``, :data:`RESULTS_LINE`): the controller exits only then, so any launcher (``ros2
+launch``, ``hsct-sim launch``) ends with the results; without that report ``hsct-sim launch`` writes them.
 
 It keeps up with a node free-running at 100x real time at 40 Hz (45,000 messages/s) where the CPU allows:
 its loop takes the messages off a wait set over the recorded topics itself, a burst at a time (no executor
@@ -39,14 +40,19 @@ environment.apply_defaults()
 from rclpy.callback_groups import CallbackGroup  # noqa: E402
 from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy  # noqa: E402
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy  # noqa: E402
+from rclpy.serialization import deserialize_message  # noqa: E402
+from std_msgs.msg import String  # noqa: E402
 
+from ..recording import topics as T  # noqa: E402
 from . import run_results  # noqa: E402
 from .config import ParameterSpec  # noqa: E402
-from .dynamics_node import LATCHED_QOS  # noqa: E402
-from .node_base import ConfiguredNode  # noqa: E402
+from .node_base import ConfiguredNode, usage_if_asked  # noqa: E402
+from .qos import LATCHED_QOS, rosbag2_profile  # noqa: E402
 from .replay_node import message_class  # noqa: E402
 
 READY_LINE = "recorder: ready"
+RESULTS_LINE = "recorder: results written"     # hsct_sim.ros.launcher.RESULTS_LINE: it then writes none itself
+EVENTS_KEY = "hsct_sim.events"     # custom_data / MCAP metadata key of the run's resets and applied trims
 NOT_RECORDED = frozenset({"/rosout", "/parameter_events"})
 DISCOVERY_PERIOD_S = 0.1
 # A lagging recorder must not lose what its reader's queue overwrites: measured, 708 to 801 of the check case's 801
@@ -118,6 +124,9 @@ class RecorderNode(ConfiguredNode):
         self.out_dir = Path(str(p.get("out_dir", "results")))
         self.scenario_name = str(p.get("scenario", ""))
         self.held = {}              # topic -> (sample key, receive ns, msgtype, data): the last of its sample
+        self.events = []            # JSON texts of the run's resets and applied trims (sim/events), in order
+        self.finish_requested = self.finished = False      # the controller said the run is complete / results out
+        self.pub_results = self.create_publisher(String, T.RESULTS_WRITTEN, LATCHED_QOS)
         self.subscribed = {}
         self.streams = {}           # subscription's handle -> (subscription, topic, msgtype, stamp offset): the loop's
         self._group = _TakenByTheRecorder()
@@ -159,13 +168,19 @@ class RecorderNode(ConfiguredNode):
                 self.get_logger().warning(f"not recording {topic}: no Python type {msgtype} here")
                 self.subscribed[topic] = None
                 continue
-            latched = any(i.qos_profile.durability == DurabilityPolicy.TRANSIENT_LOCAL
-                          for i in self.get_publishers_info_by_topic(topic))
+            publishers = self.get_publishers_info_by_topic(topic)
+            latched = any(i.qos_profile.durability == DurabilityPolicy.TRANSIENT_LOCAL for i in publishers)
             if latched:
                 self.bag.latched.add(topic)
+            if publishers:      # what rosbag2 records: each publisher's offered QoS, as it offers it
+                self.bag.offered[topic] = [rosbag2_profile(i.qos_profile, topic) for i in publishers]
+            qos = RECORD_QOS
+            if latched:     # as deep as its deepest publisher keeps (the run's events: every one of them)
+                qos = QoSProfile(depth=max([LATCHED_QOS.depth] + [p["depth"] for p in self.bag.offered[topic]]),
+                                 history=LATCHED_QOS.history, reliability=LATCHED_QOS.reliability,
+                                 durability=LATCHED_QOS.durability)
             sub = self.subscribed[topic] = self.create_subscription(
-                cls, topic, _taken_by_the_loop, LATCHED_QOS if latched else RECORD_QOS, raw=True,
-                callback_group=self._group)
+                cls, topic, _taken_by_the_loop, qos, raw=True, callback_group=self._group)
             self.streams[sub.handle.pointer] = (sub, topic, msgtype, stamp_offset(cls))
 
     def take(self, timeout_s: float) -> int:
@@ -200,6 +215,9 @@ class RecorderNode(ConfiguredNode):
             # case's state read back as two runs).  A topic's log times never go back.
             received = max(info["received_timestamp"] or time.time_ns(), held[1] if held is not None else 0)
             sample = sample_key(data, offset)
+            if held is not None and sample is not None and held[0] == sample:
+                received = held[1]      # a repeat (a paused node's): the sample keeps the time it first came
+
             if held is not None and (sample is None or held[0] != sample):
                 out.append((topic, msgtype, held[3], held[1]))
             held = (sample, received, msgtype, data)
@@ -212,7 +230,20 @@ class RecorderNode(ConfiguredNode):
                 self.bag.write_encoded(out)
             if msgtype == "hsct_msgs/msg/VehicleInfo":
                 self._on_info()
+            if topic == T.EVENTS:
+                self._on_events(out + [(topic, msgtype, held[3], held[1])])
+            if topic == T.RUN_FINISHED:
+                self.finish_requested = True
         return n
+
+    def _on_events(self, written):
+        """Keep each reset and applied trim (sim/events) for the bag's metadata (custom_data, and an MCAP
+        metadata record at close): a run whose trim came from the service is reproducible from its bag."""
+        for *_, data, _received in written:
+            text = deserialize_message(data, String).data
+            if text not in self.events:
+                self.events.append(text)
+        self.bag.custom[EVENTS_KEY] = "[" + ", ".join(self.events) + "]"
 
     def _on_info(self):
         if not self.ready:
@@ -233,28 +264,56 @@ class RecorderNode(ConfiguredNode):
         self._exec.add_node(self)
         next_turn = 0.0
         while not signals.event.is_set():
-            if self.take(WAIT_S) < GATHER_BELOW:
+            if self.finished:
+                signals.event.wait(WAIT_S)
+            elif self.take(WAIT_S) < GATHER_BELOW:
                 time.sleep(GATHER_S)
+            if self.finish_requested and not self.finished:
+                self.finish()
             now = time.monotonic()
             if now >= next_turn:            # discovery, the ready line, Foxglove's latched repeat, parameters
                 self._exec.spin_once(timeout_sec=0)
                 next_turn = now + WAIT_S
-        # Take in what DDS already holds (a recorder behind a free-running node may hold seconds of it).
+        if not self.finished:
+            self._drain()
+        return 0
+
+    def _drain(self):
+        """Take in what DDS already holds (a recorder behind a free-running node may hold seconds of it)."""
         end = time.monotonic() + DRAIN_S
         while time.monotonic() < end and self.take(DRAIN_QUIET_S):
             pass
-        return 0
+
+    def finish(self):
+        """The controller reported the run complete: take in the rest, close the bag, write the results from it
+        (:func:`hsct_sim.ros.run_results.write_results`, what ``hsct-sim launch`` wrote itself before) and say so
+        (``recorder/results``, and a line); then record nothing more and wait for a stop."""
+        self._drain()
+        self._close_bag()
+        self.finished = True
+        try:
+            text = run_results.write_results(self.params)
+        except Exception as exc:  # the bag is there whatever went wrong: say so, still answer the controller
+            text = f"results not written: {type(exc).__name__}: {exc}"
+            self.get_logger().error(text)
+        print(f"{RESULTS_LINE}\n{text}", flush=True)
+        self.pub_results.publish(String(data=text))
+
+    def _close_bag(self):
+        self.bag.write_encoded([(topic, msgtype, data, received)
+                                for topic, (_, received, msgtype, data) in self.held.items()])
+        self.held.clear()
+        if self.live is not None:
+            self.live.close()
+            self.live = None
+        self.bag.close()
+        print(f"recorder: bag {'closed' if self.bag.ok else 'NOT complete'}: {self.bag.bag_dir}", flush=True)
 
     def close(self):
         """Record the last sample of each topic, close the bag (and the Foxglove server), destroy the node."""
         try:
-            self.bag.write_encoded([(topic, msgtype, data, received)
-                                    for topic, (_, received, msgtype, data) in self.held.items()])
-            self.held.clear()
-            if self.live is not None:
-                self.live.close()
-            self.bag.close()
-            print(f"recorder: bag {'closed' if self.bag.ok else 'NOT complete'}: {self.bag.bag_dir}", flush=True)
+            if not self.finished:
+                self._close_bag()
         finally:
             if self._exec is not None:
                 self._exec.shutdown()
@@ -265,7 +324,14 @@ def _taken_by_the_loop(_data):
     raise AssertionError("the recorder's loop takes these messages itself")
 
 
+USAGE = ("recorder_node",
+             "The hsct_sim recorder node: records every topic to a rosbag2 MCAP bag; optionally serves "
+             "Foxglove live.")
+
+
 def main(argv=None) -> int:
+    if usage_if_asked(argv, *USAGE, PARAMETERS, ()):
+        return 0
     environment.restore_interrupt()
     return shutdown.run_node(RecorderNode, argv, "recorder node")
 
