@@ -28,6 +28,7 @@ from hsct_sim.sim.scenario import load_scenario
 from hsct_sim.sim.simulation import simulate
 from hsct_sim.tp2835.deck import read_deck
 from hsct_sim.tp2835.interface import load_interface
+from hsct_sim.vehicle.daveml import read_daveml
 from hsct_sim.vehicle.mass import mass_properties
 from hsct_sim.vehicle.model import AircraftModel
 from hsct_sim.vehicle.vehicle import load_vehicle
@@ -57,6 +58,7 @@ CASES = shipped("cases")
 ROS_CONFIGS = shipped("ros")
 MANEUVERS = shipped("ros/maneuvers")
 QUALITIES = shipped("qualities")
+DAVEML = shipped("daveml", "**/*.dml")
 
 
 @pytest.mark.parametrize("path", VEHICLES, ids=ids(VEHICLES))
@@ -118,6 +120,12 @@ def test_maneuver_file_parses_for_the_hsct(path):
     assert load_maneuvers(path, names)
 
 
+@pytest.mark.parametrize("path", DAVEML, ids=ids(DAVEML))
+def test_daveml_file_reads_and_passes_its_own_check_cases(path):
+    model = read_daveml(path)          # refused if a staticShot fails
+    assert model.variables and model.verify() == len(model.shots)
+
+
 def test_turbulence_tables_load():
     for path in shipped("turbulence"):
         tables = load_dryden_tables(path)
@@ -140,7 +148,7 @@ def test_requirement_table_assesses_the_cruise_point(path):
 
 def test_every_shipped_config_file_is_exercised():
     """A file under config/ that none of the tests above reaches fails here until it gets a category."""
-    covered = set(VEHICLES + SCENARIOS + CASES + ROS_CONFIGS + MANEUVERS + QUALITIES + shipped("turbulence")
+    covered = set(VEHICLES + SCENARIOS + CASES + ROS_CONFIGS + MANEUVERS + QUALITIES + DAVEML + shipped("turbulence")
                   + shipped("linear_decks", "*.deck") + shipped("linear_interfaces")
                   + shipped("campaigns")      # each runs a batch in tests/test_campaign.py
                   + shipped("foxglove", "*.json"))      # opened against the bags in tests/test_bag_readers.py
