@@ -179,3 +179,57 @@ def test_bad_altitude_raises_naming_value(bad, shown):
     with pytest.raises(ValueError, match=shown) as info:
         atmosphere(bad)
     assert "240000" in str(info.value)
+
+
+# --- the 1976 standard (atmosphere: us1976) ---------------------------------------------------------------
+
+def _us1976_from_definition(h_geo_m):
+    """Temperature (K) and pressure (Pa) of the 1976 standard from its defining quantities alone (NOAA-S/T
+    76-1562: table 4's layer bases and lapse rates, R* = 8314.32 J/(kmol K), M0 = 28.9644, g0, P0 = 101325 Pa,
+    T0 = 288.15 K), integrating the hydrostatic equation d ln p / dH = -g0 M0 / (R* T(H)) numerically: an
+    independent route to the closed forms the module evaluates."""
+    from scipy.integrate import quad
+    bases = [0.0, 11000.0, 20000.0, 32000.0, 47000.0, 51000.0, 71000.0, 84852.0]
+    lapse = [-6.5e-3, 0.0, 1.0e-3, 2.8e-3, 0.0, -2.8e-3, -2.0e-3]
+
+    def temperature(h):
+        t = 288.15
+        for b0, b1, lr in zip(bases, bases[1:], lapse):
+            t += lr * (min(h, b1) - b0) if h > b0 else 0.0
+        return t
+    k = 9.80665 * 28.9644 / 8314.32
+    integral = sum(quad(lambda s: 1.0 / temperature(s), lo, min(h_geo_m, hi), epsabs=0, epsrel=1e-13)[0]
+                   for lo, hi in zip(bases, bases[1:]) if h_geo_m > lo)
+    return temperature(h_geo_m), 101325.0 * np.exp(-k * integral)
+
+
+@pytest.mark.parametrize("h_geo_km", [5.0, 11.0, 25.0, 47.0, 51.0, 60.0, 71.0, 72.0])
+def test_us1976_matches_its_defining_equations(h_geo_km):
+    t_k, p_pa = _us1976_from_definition(h_geo_km * 1000.0)
+    a = atmosphere(_geometric_ft(h_geo_km * 1000.0 / FT), standard="us1976")
+    assert a.temperature_R == pytest.approx(1.8 * t_k, rel=1e-12)
+    assert a.pressure_psf == pytest.approx(p_pa / PA_PER_PSF, rel=1e-9)
+    r_1976 = 8314.32 / 28.9644
+    assert a.density_slugft3 == pytest.approx(p_pa / (r_1976 * t_k) / KGM3_PER_SLUGFT3, rel=1e-9)
+    assert a.speed_of_sound_fps == pytest.approx(np.sqrt(1.4 * r_1976 * t_k) / FT, rel=1e-12)
+
+
+def test_us1976_layer_bases_are_the_standards_table():
+    """Table 4 of the standard lists the base temperatures and pressures these layers define."""
+    for h_km, t_k, p_pa in [(11.0, 216.65, 22632.06), (20.0, 216.65, 5474.889), (32.0, 228.65, 868.0187),
+                            (47.0, 270.65, 110.9063), (51.0, 270.65, 66.93887), (71.0, 214.65, 3.956420)]:
+        a = atmosphere(_geometric_ft(h_km * 1000.0 / FT), standard="us1976")
+        assert a.temperature_R == pytest.approx(1.8 * t_k, rel=1e-12)
+        assert a.pressure_psf * PA_PER_PSF == pytest.approx(p_pa, rel=2e-7)
+
+
+def test_us1976_departs_from_1962_only_above_51_km():
+    below = _geometric_ft(np.array([0.0, 20.0, 50.0]) * 1000.0 / FT)
+    np.testing.assert_allclose(atmosphere(below, "us1976").temperature_R, atmosphere(below).temperature_R,
+                               rtol=1e-14)
+    np.testing.assert_allclose(atmosphere(below, "us1976").pressure_psf, atmosphere(below).pressure_psf,
+                               rtol=2e-6)                 # R*/M0 against the 1962 module's 287.053
+    h = _geometric_ft(70000.0 / FT)
+    assert atmosphere(h, "us1976").temperature_R == pytest.approx(1.8 * (270.65 - 2.8 * 19.0), rel=1e-12)
+    with pytest.raises(ValueError, match="us1962"):
+        atmosphere(1000.0, "us1977")

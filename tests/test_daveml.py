@@ -99,34 +99,34 @@ def test_unsupported_mathml_element_is_refused(tmp_path):
     assert err.line == 5
 
 
+def _table(tmp_path, bp_units, bp_vals, data, extrapolate="neither"):
+    """A one-table file: y(x) on breakpoints ``bp_vals`` in ``bp_units``; the table element is on line 8."""
+    return _dml(tmp_path, _X + '<variableDef name="y" varID="y" units="nd"/>\n'
+                f'<breakpointDef bpID="B" units="{bp_units}"><bpVals>{bp_vals}</bpVals></breakpointDef>\n'
+                f'<function name="f"><independentVarRef varID="x" extrapolate="{extrapolate}"/>'
+                '<dependentVarRef varID="y"/><functionDefn>\n<griddedTableDef name="T"><breakpointRefs>'
+                f'<bpRef bpID="B"/></breakpointRefs><dataTable>{data}</dataTable></griddedTableDef></functionDefn>'
+                '</function>')
+
+
 def test_breakpoints_whose_units_do_not_convert_are_refused(tmp_path):
-    path = _dml(tmp_path, _X + '<variableDef name="y" varID="y" units="nd"/>\n'
-                '<breakpointDef bpID="B" units="ft"><bpVals>0, 1</bpVals></breakpointDef>\n'
-                '<function name="f"><independentVarRef varID="x"/><dependentVarRef varID="y"/><functionDefn>'
-                '<griddedTableDef><breakpointRefs><bpRef bpID="B"/></breakpointRefs><dataTable>1, 2</dataTable>'
-                '</griddedTableDef></functionDefn></function>')
-    err = _refused(path, "<breakpointDef>", "'ft'", "'deg'")
+    err = _refused(_table(tmp_path, "ft", "0, 1", "1, 2"), "<breakpointDef>", "'ft'", "'deg'")
     assert err.line == 6
 
 
 def test_breakpoints_in_other_units_are_converted(tmp_path):
-    path = _dml(tmp_path, _X + '<variableDef name="y" varID="y" units="nd"/>\n'
-                '<breakpointDef bpID="B" units="rad"><bpVals>0, 0.5</bpVals></breakpointDef>\n'
-                '<function name="f"><independentVarRef varID="x" extrapolate="both"/><dependentVarRef varID="y"/>'
-                '<functionDefn><griddedTableDef><breakpointRefs><bpRef bpID="B"/></breakpointRefs>'
-                '<dataTable>0, 1</dataTable></griddedTableDef></functionDefn></function>')
-    m = read_daveml(path)
+    m = read_daveml(_table(tmp_path, "rad", "0, 0.5", "0, 1", extrapolate="both"))
     assert m.evaluate({"x": math.degrees(0.25)})["y"] == pytest.approx(0.5)
     assert m.evaluate({"x": math.degrees(1.0)})["y"] == pytest.approx(2.0)     # extrapolate="both"
 
 
+def test_table_without_extrapolation_holds_its_edge(tmp_path):
+    m = read_daveml(_table(tmp_path, "deg", "0, 10", "1, 2"))
+    assert m.evaluate({"x": 30.0})["y"] == pytest.approx(2.0) and m.evaluate({"x": -5.0})["y"] == pytest.approx(1.0)
+
+
 def test_table_size_not_matching_its_breakpoints_is_refused(tmp_path):
-    path = _dml(tmp_path, _X + '<variableDef name="y" varID="y" units="nd"/>\n'
-                '<breakpointDef bpID="B" units="deg"><bpVals>0, 1, 2</bpVals></breakpointDef>\n'
-                '<function name="f"><independentVarRef varID="x"/><dependentVarRef varID="y"/><functionDefn>\n'
-                '<griddedTableDef name="T"><breakpointRefs><bpRef bpID="B"/></breakpointRefs>'
-                '<dataTable>1, 2</dataTable></griddedTableDef></functionDefn></function>')
-    err = _refused(path, "<griddedTableDef>", "2 values", "call for 3")
+    err = _refused(_table(tmp_path, "deg", "0, 1, 2", "1, 2"), "<griddedTableDef>", "2 values", "call for 3")
     assert err.line == 8
 
 

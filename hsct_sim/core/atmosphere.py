@@ -59,28 +59,45 @@ _SUTH_S = 110.4         # K
 _H_BASE_M = np.array([0.0, 11000.0, 20000.0, 32000.0, 47000.0, 52000.0, 61000.0, 79000.0])
 _LAPSE_K_M = np.array([-6.5e-3, 0.0, 1.0e-3, 2.8e-3, 0.0, -2.0e-3, -4.0e-3, 0.0])
 
+# The 1976 U.S. Standard Atmosphere (NOAA-S/T 76-1562, table 4), the NESC check cases' atmosphere: the same
+# layers to 51 km', then -2.8 K/km' to 71 km' and -2.0 K/km' to 84.852 km' (86 km geometric); its gas
+# constant is R* / M0 = 8314.32 / 28.9644 J/(kg K) exactly.  Same g0, r0, gamma and Sutherland constants.
+_H_BASE_1976_M = np.array([0.0, 11000.0, 20000.0, 32000.0, 47000.0, 51000.0, 71000.0, 84852.0])
+_LAPSE_1976_K_M = np.array([-6.5e-3, 0.0, 1.0e-3, 2.8e-3, 0.0, -2.8e-3, -2.0e-3, 0.0])
+R_AIR_1976 = 8314.32 / 28.9644
 
-def _layer_bases():
+#: The standards by name, in the order of the compiled kernel's ``kind``.
+STANDARDS = ("us1962", "us1976")
+US1962, US1976 = range(2)
+
+
+def _layer_bases(h_base, lapse_k_m, r_air):
     """Base temperature and pressure of each layer, integrating up from sea level."""
     t_base = [_T0_K]
     p_base = [_P0_PA]
-    for i in range(len(_H_BASE_M) - 1):
-        dh = _H_BASE_M[i + 1] - _H_BASE_M[i]
-        tb, pb, lapse = t_base[-1], p_base[-1], _LAPSE_K_M[i]
+    for i in range(len(h_base) - 1):
+        dh = h_base[i + 1] - h_base[i]
+        tb, pb, lapse = t_base[-1], p_base[-1], lapse_k_m[i]
         t_top = tb + lapse * dh
         if lapse == 0.0:
-            p_top = pb * np.exp(-G0 * dh / (R_AIR * tb))
+            p_top = pb * np.exp(-G0 * dh / (r_air * tb))
         else:
-            p_top = pb * (tb / t_top) ** (G0 / (R_AIR * lapse))
+            p_top = pb * (tb / t_top) ** (G0 / (r_air * lapse))
         t_base.append(t_top)
         p_base.append(p_top)
     return np.array(t_base), np.array(p_base)
 
 
-_T_BASE_K, _P_BASE_PA = _layer_bases()
-# Isothermal layers take the exponential branch; their exponent is never used.
-_ISOTHERMAL = _LAPSE_K_M == 0.0
-_EXPONENT = np.where(_ISOTHERMAL, 0.0, G0 / (R_AIR * np.where(_ISOTHERMAL, 1.0, _LAPSE_K_M)))
+# Per standard (rows in STANDARDS order): layer bases, lapse rates, base temperatures and pressures, the
+# pressure law's exponent (isothermal layers take the exponential branch; theirs is never used), R.
+_H_BASES_M = np.stack([_H_BASE_M, _H_BASE_1976_M])
+_LAPSES_K_M = np.stack([_LAPSE_K_M, _LAPSE_1976_K_M])
+_R_AIRS = np.array([R_AIR, R_AIR_1976])
+_T_BASES_K, _P_BASES_PA = (np.stack(x) for x in zip(*(_layer_bases(h, lapse, r) for h, lapse, r in
+                                                      zip(_H_BASES_M, _LAPSES_K_M, _R_AIRS))))
+_ISOTHERMALS = _LAPSES_K_M == 0.0
+_EXPONENTS = np.where(_ISOTHERMALS, 0.0, G0 / (_R_AIRS[:, None] * np.where(_ISOTHERMALS, 1.0, _LAPSES_K_M)))
+_RHO_SL_KGM3 = _P0_PA / (_R_AIRS * _T0_K)
 
 H_MIN_FT = -5000.0
 H_MAX_FT = 240000.0
@@ -119,7 +136,7 @@ def check_altitude(h):
         more = f" ({count} invalid values, first shown)" if count > 1 else ""
         what = "is NaN" if np.isnan(first) else "is outside the valid range"
         raise ValueError(
-            f"altitude h_ft={first!r} ft {what}: the 1962 standard atmosphere is "
+            f"altitude h_ft={first!r} ft {what}: the standard atmosphere is "
             f"defined here for [{H_MIN_FT:.0f}, {H_MAX_FT:.0f}] ft{more}"
         )
 
@@ -127,47 +144,56 @@ def check_altitude(h):
 _R0_FT = R0_M / _FT_M
 
 
-@part("void(float64, float64[:])")
-def atmosphere_point(h_ft, out):
-    """The standard's layer model at one altitude (ft); ``out[:7]`` gets the fields of :class:`Atmosphere` in order.
+@part("void(int64, float64, float64[:])")
+def standard_atmosphere_point(kind, h_ft, out):
+    """Standard ``kind`` (:data:`STANDARDS` index) at one geometric altitude (ft); ``out[:7]`` gets the fields
+    of :class:`Atmosphere` in order.
 
     No range check: callers check the altitude (:func:`atmosphere` raises; the compiled model reports it).
     """
-    n_layers = _H_BASE_M.size
+    n_layers = _H_BASES_M.shape[1]
+    r_air = _R_AIRS[kind]
     h_geo_m = _R0_FT * h_ft / (_R0_FT + h_ft) * _FT_M
     i = 0
-    while i + 1 < n_layers and _H_BASE_M[i + 1] <= h_geo_m:
+    while i + 1 < n_layers and _H_BASES_M[kind, i + 1] <= h_geo_m:
         i += 1
-    dh = h_geo_m - _H_BASE_M[i]
-    tb = _T_BASE_K[i]
-    t = tb + _LAPSE_K_M[i] * dh
-    if _ISOTHERMAL[i]:
-        p = _P_BASE_PA[i] * np.exp(-G0 * dh / (R_AIR * tb))
+    dh = h_geo_m - _H_BASES_M[kind, i]
+    tb = _T_BASES_K[kind, i]
+    t = tb + _LAPSES_K_M[kind, i] * dh
+    if _ISOTHERMALS[kind, i]:
+        p = _P_BASES_PA[kind, i] * np.exp(-G0 * dh / (r_air * tb))
     else:
-        p = _P_BASE_PA[i] * (tb / t) ** _EXPONENT[i]
-    rho_e = p / (R_AIR * t) / _KGM3_PER_SLUGFT3
+        p = _P_BASES_PA[kind, i] * (tb / t) ** _EXPONENTS[kind, i]
+    rho = p / (r_air * t)
+    rho_e = rho / _KGM3_PER_SLUGFT3
     mu_e = _SUTH_BETA * t ** 1.5 / (t + _SUTH_S) / _KGMS_PER_SLUGFTS
     out[0] = t * _R_PER_K
     out[1] = p / _PA_PER_PSF
     out[2] = rho_e
-    out[3] = np.sqrt(GAMMA * R_AIR * t) / _FT_M
-    out[4] = rho_e / RHO_SL_SLUGFT3
+    out[3] = np.sqrt(GAMMA * r_air * t) / _FT_M
+    out[4] = rho / _RHO_SL_KGM3[kind]
     out[5] = mu_e
     out[6] = mu_e / rho_e
 
 
-@kernel("void(float64[:], float64[:, :])", on_first_call=True)
-def _atmosphere_kernel(h_ft, out):
-    """:func:`atmosphere_point` at each altitude; ``out`` rows are the fields of :class:`Atmosphere`."""
+@part("void(float64, float64[:])", inline=True)
+def atmosphere_point(h_ft, out):
+    """The 1962 standard at one altitude (ft): :func:`standard_atmosphere_point` of ``US1962``."""
+    standard_atmosphere_point(US1962, h_ft, out)
+
+
+@kernel("void(int64, float64[:], float64[:, :])", on_first_call=True)
+def _atmosphere_kernel(kind, h_ft, out):
+    """:func:`standard_atmosphere_point` at each altitude; ``out`` rows are the fields of :class:`Atmosphere`."""
     point = np.empty(7)
     for k in range(h_ft.size):
-        atmosphere_point(h_ft[k], point)
+        standard_atmosphere_point(kind, h_ft[k], point)
         for j in range(7):
             out[j, k] = point[j]
 
 
-def atmosphere(h_ft) -> Atmosphere:
-    """1962 U.S. Standard Atmosphere at geometric altitude ``h_ft`` (ft).
+def atmosphere(h_ft, standard: str = "us1962") -> Atmosphere:
+    """1962 U.S. Standard Atmosphere (or ``standard`` "us1976") at geometric altitude ``h_ft`` (ft).
 
     ``h_ft`` may be a float or an array of any shape; every field of the result
     has that shape (a numpy float for scalar input).  Valid from -5,000 ft (the
@@ -177,6 +203,8 @@ def atmosphere(h_ft) -> Atmosphere:
     h = np.asarray(h_ft, dtype=float)
     check_altitude(h)
     out = np.empty((7, h.size))
-    _atmosphere_kernel(np.array(h).reshape(-1), out)   # a copy: the kernel takes a writable array
+    if standard not in STANDARDS:
+        raise ValueError(f"atmosphere {standard!r}: must be one of {STANDARDS}")
+    _atmosphere_kernel(STANDARDS.index(standard), np.array(h).reshape(-1), out)   # a copy: the kernel takes a writable array
     # `[()]` turns 0-d arrays into numpy scalars and leaves n-d arrays alone.
     return Atmosphere(*(f.reshape(h.shape)[()] for f in out))

@@ -34,10 +34,11 @@ in g) are divided by: ``local`` (the report's eq. [RH 6.1]: g at altitude) or
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
+from .atmosphere import STANDARDS
 from .compiled import elementwise
 from .config_io import check_keys, has_number, number, require
 from .tables import DataFileError
@@ -154,8 +155,11 @@ class Earth:
     gravity: str = "inverse_square"     # "inverse_square" [RH 2.6] | "constant"; wgs84: always J2
     source: str = "defaults of report table 8.1"
     accelerometer_g: str = "local"      # "local" (report eq. [RH 6.1]) | "sea_level" (TP-2835: divided by g0)
+    atmosphere: str = "us1962"          # the standard atmosphere of the air around it: "us1962" | "us1976"
 
     def __post_init__(self):
+        if self.atmosphere not in STANDARDS:
+            raise ValueError(f"{self.source}: field 'atmosphere': must be one of {STANDARDS}, got {self.atmosphere!r}")
         if self.kind not in KINDS:
             raise ValueError(f"{self.source}: field 'kind': must be one of {KINDS}, got {self.kind!r}")
         if self.gravity not in ("inverse_square", "constant"):
@@ -239,13 +243,12 @@ class Earth:
         return geodetic_to_ecef(lat, lon, h_ft, self.radius_ft, self.e2)
 
     def with_rotation(self, rotating: bool) -> "Earth":
-        return Earth(self.kind, rotating, self.g0_fps2, self.radius_ft, self.omega_rps, self.gravity, self.source,
-                     self.accelerometer_g)
+        return replace(self, rotating=rotating)
 
     @classmethod
     def from_dict(cls, data: dict, src: str) -> "Earth":
         check_keys(data, {"kind", "rotating", "g0_fps2", "radius_ft", "omega_rps", "gravity", "provenance",
-                          "accelerometer_g"}, src, "earth")
+                          "accelerometer_g", "atmosphere"}, src, "earth")
         require(data, "provenance", src, "earth")
         if data.get("kind") == "wgs84":
             for k in ("radius_ft", "omega_rps", "gravity"):
@@ -254,7 +257,7 @@ class Earth:
                                                            "by its definition; remove this field")
         kwargs = {k: number(data, k, src, "earth") for k in ("g0_fps2", "radius_ft", "omega_rps")
                   if has_number(data, k)}
-        kwargs.update({k: data[k] for k in ("kind", "gravity", "accelerometer_g") if k in data})
+        kwargs.update({k: data[k] for k in ("kind", "gravity", "accelerometer_g", "atmosphere") if k in data})
         if "rotating" in data:
             if not isinstance(data["rotating"], bool):
                 raise DataFileError(src, "earth.rotating", f"must be true or false, got {data['rotating']!r}")

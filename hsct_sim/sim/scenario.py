@@ -19,19 +19,22 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..control.daveml_law import DaveMLLaw
 from ..control.maneuvers import InputSchedule, check_timing, parse_maneuvers
 from ..control.pitch_program import PitchProgram, PitchProgramError, PitchProgramFeedback
 from ..core.config_io import beside, check_keys, config_file, load_yaml, number, require
 from ..core.initial_conditions import full_state, rigid_state
 from ..core.tables import DataFileError
 from ..core.turbulence import DrydenTurbulence
+from ..core.wind import wind_profile_from_dict
 from ..vehicle.model import AircraftModel
 from ..vehicle.model_config import build_model, flag
 from ..vehicle.vehicle import Vehicle, load_vehicle
 from .simulation import TimeHistory, simulate
 
 _TOP = {"name", "description", "provenance", "vehicle", "mass", "flags", "initial_state", "controls_deg", "controls",
-        "sensors", "maneuvers", "integration", "turbulence", "wind_ned_fps", "pitch_program", "notes"}
+        "sensors", "maneuvers", "integration", "turbulence", "wind_ned_fps", "pitch_program", "notes",
+        "wind_profile", "daveml_law"}
 _IC = {"u_fps", "v_fps", "w_fps", "p_rps", "q_rps", "r_rps", "h_ft", "lat_deg", "lon_deg",
        "phi_deg", "theta_deg", "psi_deg", "velocity_axes", "velocity_reference", "rates_reference"}
 _INTEGRATION = {"method", "rate_hz", "duration_s"}
@@ -56,12 +59,15 @@ class Scenario:
     source: str = ""
     raw: dict = field(default_factory=dict)
     pitch_program: PitchProgram | None = None
+    daveml_law: DaveMLLaw | None = None
 
     def schedule(self) -> InputSchedule:
         return InputSchedule(self.model.input_names, self.u0, self.maneuvers)
 
     def feedback(self):
         """The closed loop of the scenario for :func:`hsct_sim.sim.simulation.simulate` (None: open loop)."""
+        if self.daveml_law is not None:
+            return self.daveml_law
         return PitchProgramFeedback(self.pitch_program, self.model) if self.pitch_program is not None else None
 
 
@@ -73,7 +79,9 @@ def load_scenario(name_or_path) -> Scenario:
     check_keys(data, _TOP, src)
     vehicle = load_vehicle(beside(require(data, "vehicle", src), path))
     f = data.get("flags") or {}
-    model, names = build_model(vehicle, data.get("mass"), f, data.get("sensors"), src, extra_flags={"dryden"})
+    profile = wind_profile_from_dict(data["wind_profile"], src) if data.get("wind_profile") is not None else None
+    model, names = build_model(vehicle, data.get("mass"), f, data.get("sensors"), src, extra_flags={"dryden"},
+                               wind_profile=profile)
     earth = model.earth
 
     ic = require(data, "initial_state", src)
@@ -128,11 +136,12 @@ def load_scenario(name_or_path) -> Scenario:
         wind = np.asarray(wind, dtype=float)
         if wind.shape != (3,) or not np.all(np.isfinite(wind)):
             raise DataFileError(src, "wind_ned_fps", "must be three finite numbers [north, east, down] ft/s")
+    law = DaveMLLaw(data["daveml_law"], model, x0, src, path.parent) if data.get("daveml_law") is not None else None
     return Scenario(str(data.get("name", path.stem)), str(data.get("description", "")), vehicle, model, x0, u0,
                     maneuvers, str(integ.get("method", "euler")), 1.0 / rate,
                     duration,
                     flag(f, "dryden", src, "flags", False), int(turb.get("seed", 0)), wind, tuple(names), src, data,
-                    program)
+                    program, law)
 
 
 def run_scenario(scenario: Scenario, method: str | None = None, progress=None, record_every: int = 1) -> TimeHistory:

@@ -54,6 +54,7 @@ class ModelOptions:
     rigid: bool = False                 # RIGID flag: False adds quasi-static aeroelastic effects
     tlimit: bool = True                 # TLIMIT flag: thrust limits from tables
     translational_form: str = "inertial"  # "inertial" | "report", see module docstring
+    wind_profile: object = None         # steady wind over geodetic height (hsct_sim.core.wind), added to wind_ned
 
     def __post_init__(self):
         if self.translational_form not in ("inertial", "report"):

@@ -26,10 +26,11 @@ def flag(data: dict, key: str, src: str, where: str, default: bool) -> bool:
 
 
 def build_model(vehicle: Vehicle | str, mass: dict | None, flags: dict | None, sensors=None, src: str = "",
-                extra_flags=frozenset()) -> tuple:
+                extra_flags=frozenset(), wind_profile=None) -> tuple:
     """(AircraftModel, sensor names) from a vehicle (or its name or path) and the three sections.
 
     ``extra_flags`` are flag names the caller reads itself (a scenario's ``dryden``); they are allowed here.
+    ``wind_profile``: a scenario's wind over height (:func:`hsct_sim.core.wind.wind_profile_from_dict`), or None.
     """
     vehicle = vehicle if isinstance(vehicle, Vehicle) else load_vehicle(vehicle)
     m = dict(mass or {})
@@ -43,7 +44,7 @@ def build_model(vehicle: Vehicle | str, mass: dict | None, flags: dict | None, s
     check_keys(f, MODEL_FLAGS | set(extra_flags), src, "flags")
     earth = vehicle.earth.with_rotation(flag(f, "rotation", src, "flags", vehicle.earth.rotating))
     options = ModelOptions(rigid=flag(f, "rigid", src, "flags", False), tlimit=flag(f, "tlimit", src, "flags", True),
-                           translational_form=f.get("translational_form", "inertial"))
+                           translational_form=f.get("translational_form", "inertial"), wind_profile=wind_profile)
     names, locs = [], []
     for i, s in enumerate(sensors or []):
         where = f"sensors[{i}]"

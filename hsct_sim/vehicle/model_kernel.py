@@ -21,15 +21,16 @@ import numba
 import numpy as np
 
 from ..core import state as S
-from ..core.atmosphere import H_MAX_FT, H_MIN_FT, atmosphere_point
+from ..core.atmosphere import H_MAX_FT, H_MIN_FT, STANDARDS, standard_atmosphere_point
 from ..core.compiled import part, serial_and_parallel
 from ..core.earth import j2_gravity_ned, radii_of_curvature
-from ..core.kernel_data import KernelData
+from ..core.kernel_data import KernelData, stack_lookup
 from ..core.rigid_body import accelerations_one
 from .aero.forces import MIN_SPEED_FPS, aero_forces_one
 from .aero.kernels import N_AERO_INPUTS, N_COEFFICIENTS, aero_coefficients
 from .mass import MS_CG, MS_INERTIA, MS_MASS, MS_R_ARC, MS_SIZE, MS_WEIGHT, MS_XCG_PMAC, mass_at
 from .propulsion.kernels import (
+    ENGINES_DAVEML,
     ENGINES_NONE,
     ENGINES_REFH,
     ENGINES_ROCKET,
@@ -41,12 +42,12 @@ from .propulsion.kernels import (
 
 # Earth kinds and the Earth's floats (offset MH_EARTH in fdata).
 EARTH_ROUND, EARTH_FLAT, EARTH_WGS84 = range(3)
-(E_KIND, E_OMEGA, E_RADIUS, E_G0, E_GRAVITY_CONSTANT, E_ACCEL_SEA_LEVEL, E_A, E_E2, E_GM, E_J2,
- E_SIZE) = range(11)
+(E_KIND, E_OMEGA, E_RADIUS, E_G0, E_GRAVITY_CONSTANT, E_ACCEL_SEA_LEVEL, E_A, E_E2, E_GM, E_J2, E_ATMOSPHERE,
+ E_SIZE) = range(12)
 # The model header in idata, from offset 0.
 (MH_EARTH, MH_MASS, MH_AERO_KIND, MH_AERO, MH_ENGINE_KIND, MH_ENGINES, MH_N_SURFACES, MH_N_ENGINE_INPUTS,
  MH_N_ENGINE_STATES, MH_N_ENGINES, MH_PROPELLANT, MH_N_PROPELLANT, MH_GEOMETRY, MH_SENSORS, MH_N_SENSORS,
- MH_RIGID, MH_TLIMIT, MH_REPORT_FORM, MH_N_OUTPUTS, MH_DISPERSED, MH_ENGINE_LIMITS, MH_SIZE) = range(22)
+ MH_RIGID, MH_TLIMIT, MH_REPORT_FORM, MH_N_OUTPUTS, MH_DISPERSED, MH_ENGINE_LIMITS, MH_WIND, MH_SIZE) = range(23)
 
 # Per-aircraft variations of a batch (Monte Carlo runs), one row per aircraft: the mass properties
 # (mass_at's MS_* order), multipliers of the six steady coefficients (CD CY CL Cl Cm Cn) and of the
@@ -99,7 +100,8 @@ def pack_model(model) -> tuple:
     kind = {"round": EARTH_ROUND, "flat": EARTH_FLAT, "wgs84": EARTH_WGS84}[earth.kind]
     kd.set_int(header + MH_EARTH, kd.floats([kind, earth.omega_effective_rps, earth.radius_ft, earth.g0_fps2,
                                              earth.gravity == "constant", earth.accelerometer_g == "sea_level",
-                                             WGS84_A_FT, WGS84_E2, WGS84_GM_FT3S2, WGS84_J2]))
+                                             WGS84_A_FT, WGS84_E2, WGS84_GM_FT3S2, WGS84_J2,
+                                             STANDARDS.index(earth.atmosphere)]))
     kd.set_int(header + MH_MASS, model.mass_model.pack(kd))
     kd.set_int(header + MH_AERO_KIND, model.vehicle.aero.kernel_kind)
     kd.set_int(header + MH_AERO, model.vehicle.aero.pack(kd))
@@ -120,6 +122,7 @@ def pack_model(model) -> tuple:
     kd.set_int(header + MH_RIGID, opts.rigid)
     kd.set_int(header + MH_TLIMIT, opts.tlimit)
     kd.set_int(header + MH_REPORT_FORM, opts.translational_form == "report")
+    kd.set_int(header + MH_WIND, -1 if opts.wind_profile is None else kd.table_stack(opts.wind_profile))
     kd.set_int(header + MH_N_OUTPUTS, len(output_names(model)))
     # The engine inputs' limits, maximum then minimum (the thrust range outputs: the engines at them).
     kd.set_int(header + MH_ENGINE_LIMITS, kd.floats(list(model.input_max[model.n_surfaces:])
@@ -196,7 +199,7 @@ def evaluate_aircraft(x, u, wind_ned, gust_body, fdata, idata, dispersion, want_
     tbv = np.empty((3, 3))
     t_bv_into(phi, theta, psi, tbv)
     atm = np.empty(7)
-    atmosphere_point(h, atm)
+    standard_atmosphere_point(int(fdata[ef + E_ATMOSPHERE]), h, atm)
     if earth_kind == EARTH_WGS84:
         m_r, n_r = radii_of_curvature(lat, a_wgs, e2_wgs)
     else:
@@ -204,6 +207,10 @@ def evaluate_aircraft(x, u, wind_ned, gust_body, fdata, idata, dispersion, want_
 
     # Air mass velocity [RH 3.1]: wind, the co-rotating atmosphere, turbulence (see model.py).
     am_n, am_e, am_d = wind_ned[0], wind_ned[1], wind_ned[2]
+    if idata[MH_WIND] >= 0:                     # the scenario's wind profile at this geodetic height
+        w_h = np.empty(3)
+        stack_lookup(fdata, idata, idata[MH_WIND], h, 0.0, 0.0, w_h, counts, seen)
+        am_n, am_e, am_d = am_n + w_h[0], am_e + w_h[1], am_d + w_h[2]
     if omega != 0.0:
         am_e += omega * ((n_r + h) * np.cos(lat))
     am_local = np.empty(3)
@@ -421,7 +428,7 @@ def _thrust_range(states, h, mach, fdata, idata, out, kd_counts, kd_seen):
         return
     for j in range(2):
         settled = states.copy()
-        if kind == ENGINES_THROTTLE:
+        if kind == ENGINES_THROTTLE or kind == ENGINES_DAVEML:
             for k in range(n_engines):
                 settled[k] = fdata[lim + j * n_in + k]
         elif kind == ENGINES_ROCKET:

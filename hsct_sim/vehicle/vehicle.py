@@ -58,6 +58,11 @@ def _linear_derivatives(spec: dict, geometry: Geometry, src: str, base: Path, fi
     return load_linear_derivatives(spec, geometry, src, base, files)
 
 
+def _daveml_aero(spec: dict, geometry: Geometry, src: str, base: Path, files: list):
+    from .aero.daveml_aero import DaveMLAero
+    return DaveMLAero.from_spec(spec, geometry, src, base, files)
+
+
 def _rocket_tabular(spec: dict, geometry: Geometry, src: str, base: Path, files: list):
     from .aero.rocket import RocketAero
     check_keys(spec, {"model", "file"}, src, "aero")
@@ -68,7 +73,7 @@ def _rocket_tabular(spec: dict, geometry: Geometry, src: str, base: Path, files:
 
 # "linear" is the older spelling of "data_defined" in vehicle files, still read so those files keep loading.
 AERO_MODELS = {"refh_tabular": _refh_tabular, "data_defined": _data_defined, "linear": _data_defined,
-               "linear_derivatives": _linear_derivatives, "rocket_tabular": _rocket_tabular}
+               "linear_derivatives": _linear_derivatives, "rocket_tabular": _rocket_tabular, "daveml": _daveml_aero}
 
 
 def _component_data(spec: dict, src: str, base: Path, files: list) -> tuple:
@@ -92,9 +97,15 @@ def _rocket_motor(spec: dict, geometry: Geometry, src: str, base: Path, files: l
     return RocketMotor.from_dict(data, geometry.arc_bs_bl_wl_in, where)
 
 
+def _daveml_engines(spec: dict, geometry: Geometry, src: str, base: Path, files: list):
+    from .propulsion.daveml_engine import DaveMLEngines
+    files.append(base / str(spec.get("file")))
+    return DaveMLEngines.from_spec(spec, geometry.arc_bs_bl_wl_in, src, base)
+
+
 # ``engines: {model: <name>, ...}`` selects an engine component other than the core's
 # (a path, the usual form, is the core's Engines data file).
-ENGINE_MODELS = {"throttle": _throttle_engines, "rocket": _rocket_motor}
+ENGINE_MODELS = {"throttle": _throttle_engines, "rocket": _rocket_motor, "daveml": _daveml_engines}
 
 
 MESHES = ("arrow_wing", "rocket")      # shapes hsct_sim.recording.rerun_export can draw
@@ -179,10 +190,13 @@ def load_vehicle(name_or_path) -> Vehicle:
         eng_path = base / str(data["engines"])
         files.append(eng_path)
         engines = Engines.from_file(eng_path, geometry.arc_bs_bl_wl_in)
-    mass_data, mass_src = _section(data, "mass", src, base, files)
-    mass_sets, dry_mass_set = parse_mass_sets(mass_data, mass_src, geometry)
     earth_data, earth_src = _section(data, "earth", src, base, files)
     earth = Earth.from_dict(earth_data, earth_src)
+    mass_data, mass_src = _section(data, "mass", src, base, files)
+    if mass_data.get("model") == "daveml":      # evaluated once: one mass set from the file's outputs
+        from .daveml_mass import daveml_mass_data
+        mass_data = daveml_mass_data(mass_data, geometry, earth.g0_fps2, mass_src, base, files)
+    mass_sets, dry_mass_set = parse_mass_sets(mass_data, mass_src, geometry)
     gearing_file = None
     if data.get("gearing") is not None:
         gearing_file = base / str(data["gearing"])

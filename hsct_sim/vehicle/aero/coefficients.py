@@ -30,7 +30,7 @@ UNSTEADY_LAT = ("CY_bdot", "Cl_bdot", "Cn_bdot", "CY_pdot", "Cl_pdot", "Cn_pdot"
 
 # One aircraft as the compiled kernels see it: the model kinds, the inputs as a vector (AeroInputs' fields in
 # this order, thrust last) and the coefficients as a vector (AeroCoefficients' field order).
-AERO_REFH, AERO_DATA_DEFINED, AERO_LINEAR_DERIVATIVES, AERO_ROCKET = range(4)
+AERO_REFH, AERO_DATA_DEFINED, AERO_LINEAR_DERIVATIVES, AERO_ROCKET, AERO_DAVEML = range(5)
 AI_MACH, AI_ALPHA, AI_BETA, AI_VT, AI_QBAR, AI_H, AI_P, AI_Q, AI_R, AI_WEIGHT, AI_THRUST = range(11)
 N_AERO_INPUTS = 11
 (C_CD, C_CY, C_CL, C_CLROLL, C_CM, C_CN, C_CD_ADOT, C_CL_ADOT, C_CM_ADOT, C_CD_QDOT, C_CL_QDOT, C_CM_QDOT,

@@ -18,8 +18,17 @@ from __future__ import annotations
 import numpy as np
 
 from ...core.compiled import part
-from .coefficients import AERO_DATA_DEFINED, AERO_LINEAR_DERIVATIVES, AERO_REFH, AERO_ROCKET, N_AERO_INPUTS, N_COEFFICIENTS
+from .coefficients import (
+    AERO_DATA_DEFINED,
+    AERO_DAVEML,
+    AERO_LINEAR_DERIVATIVES,
+    AERO_REFH,
+    AERO_ROCKET,
+    N_AERO_INPUTS,
+    N_COEFFICIENTS,
+)
 from .data_defined import data_defined_coefficients
+from .daveml_aero import daveml_aero_coefficients
 from .derivative_aero import linear_coefficients
 from .refh import refh_coefficients
 from .rocket import rocket_coefficients
@@ -40,6 +49,8 @@ def aero_coefficients(kind, fdata, idata, o, ain, surfaces, rigid, coef, counts,
         linear_coefficients(fdata, idata, o, ain, surfaces, rigid, coef, counts, seen)
     elif kind == AERO_ROCKET:
         rocket_coefficients(fdata, idata, o, ain, surfaces, rigid, coef, counts, seen)
+    elif kind == AERO_DAVEML:
+        daveml_aero_coefficients(fdata, idata, o, ain, surfaces, rigid, coef, counts, seen)
     else:
         for c in range(coef.size):
             coef[c] = np.nan

@@ -24,12 +24,13 @@ import numpy as np
 from ...core.atmosphere import atmosphere_point
 from ...core.compiled import kernel, part
 from ...core.kernel_data import KernelData, stack_lookup
+from ..daveml_kernel import daveml_bound
 
-__all__ = ["ENGINES_NONE", "ENGINES_REFH", "ENGINES_THROTTLE", "ENGINES_ROCKET", "engines_evaluate",
+__all__ = ["ENGINES_NONE", "ENGINES_REFH", "ENGINES_THROTTLE", "ENGINES_ROCKET", "ENGINES_DAVEML", "engines_evaluate",
            "engines_thrust", "engines_forces", "engines_rates", "engines_filtered_pla", "packed", "run_part"]
 
 # The engine kinds the compiled model dispatches on (``kernel_kind`` of each engine set).
-ENGINES_NONE, ENGINES_REFH, ENGINES_THROTTLE, ENGINES_ROCKET = -1, 0, 1, 2
+ENGINES_NONE, ENGINES_REFH, ENGINES_THROTTLE, ENGINES_ROCKET, ENGINES_DAVEML = -1, 0, 1, 2, 3
 # What one call of the batch kernel computes (run_part): everything, or one part.
 PART_EVALUATE, PART_THRUST, PART_FORCES, PART_RATES, PART_FILTERED_PLA = range(5)
 
@@ -172,6 +173,25 @@ def throttle_filtered_pla(fdata, idata, o, states, plaf):
         plaf[e] = states[e]
 
 
+# The DAVE-ML engines (daveml_engine.DaveMLEngines): a throttle engine's header (thrust lines, THR_F_* with the
+# lag and limits) and then the offset of the bound DAVE-ML program (daveml_kernel.B_*): sources (delivered
+# throttle %, altitude ft, Mach), one output (thrust along the thrust line, lbf).
+DML_BINDING = 3
+
+
+@part("void(float64[:], int64[:], int64, float64[:], float64, float64, float64[:], int64[:], float64[:, :])",
+      inline=True)
+def daveml_thrust(fdata, idata, o, states, h_ft, mach, thrust, counts, seen):
+    """Thrust of each engine (lbf): the DAVE-ML program at its delivered throttle (limited), altitude and Mach."""
+    c = idata[o + THR_FLOATS]
+    lo, hi = fdata[c + THR_F_MIN], fdata[c + THR_F_MAX]
+    sources, out = np.empty(3), np.empty(1)
+    for e in range(idata[o + PLA_COUNT]):
+        sources[0], sources[1], sources[2] = clip(states[e], lo, hi), h_ft, mach
+        daveml_bound(fdata, idata, idata[o + DML_BINDING], sources, out, counts, seen)
+        thrust[e] = out[0]
+
+
 # The rocket motor (rocket_motor.RocketMotor): its engine-state indices,
 TAU, M_PROP, G1, G2 = range(4)
 
@@ -252,6 +272,8 @@ def engines_thrust(kind, fdata, idata, o, states, h_ft, mach, tlimit, thrust, co
         throttle_thrust(fdata, idata, o, states, thrust)
     elif kind == ENGINES_ROCKET:
         rocket_thrust(fdata, idata, o, states, h_ft, thrust)
+    elif kind == ENGINES_DAVEML:
+        daveml_thrust(fdata, idata, o, states, h_ft, mach, thrust, counts, seen)
 
 
 @part("void(int64, float64[:], int64[:], int64, float64[:], float64[:], float64[:])", inline=True)
@@ -259,7 +281,7 @@ def engines_forces(kind, fdata, idata, o, thrust, states, f_arc):
     """Force and moment (6) about the ARC, body axes (lbf, ft-lbf), of the engines' thrusts (lbf)."""
     if kind == ENGINES_ROCKET:
         rocket_forces(fdata, idata, o, thrust, states, f_arc)
-    elif kind == ENGINES_REFH or kind == ENGINES_THROTTLE:
+    elif kind == ENGINES_REFH or kind == ENGINES_THROTTLE or kind == ENGINES_DAVEML:
         pla_forces(fdata, idata, o, thrust, f_arc)
     else:
         for i in range(6):
@@ -271,7 +293,7 @@ def engines_rates(kind, fdata, idata, o, states, inputs, state_dot):
     """d/dt of the engine states of one aircraft at its engine inputs."""
     if kind == ENGINES_REFH:
         refh_rates(fdata, idata, o, states, inputs, state_dot)
-    elif kind == ENGINES_THROTTLE:
+    elif kind == ENGINES_THROTTLE or kind == ENGINES_DAVEML:
         throttle_rates(fdata, idata, o, states, inputs, state_dot)
     elif kind == ENGINES_ROCKET:
         rocket_rates(fdata, idata, o, states, inputs, state_dot)
@@ -282,7 +304,7 @@ def engines_filtered_pla(kind, fdata, idata, o, states, plaf):
     """Each engine's filtered PLA (deg; the throttle or the motor's thrust command, %)."""
     if kind == ENGINES_REFH:
         refh_filtered_pla(fdata, idata, o, states, plaf)
-    elif kind == ENGINES_THROTTLE:
+    elif kind == ENGINES_THROTTLE or kind == ENGINES_DAVEML:
         throttle_filtered_pla(fdata, idata, o, states, plaf)
     elif kind == ENGINES_ROCKET:
         rocket_filtered_pla(fdata, idata, o, states, plaf)

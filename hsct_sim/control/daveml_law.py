@@ -1,0 +1,123 @@
+"""A control law given in DAVE-ML (the NESC F-16's ``F16_control.dml`` and ``F16_gnc.dml``) as a feedback law.
+
+The file is read, compiled and verified like any DAVE-ML model (:mod:`hsct_sim.vehicle.daveml`); at each
+step its compiled program (:func:`hsct_sim.vehicle.daveml_kernel.daveml_bound`, one call for the whole
+batch) takes the aircraft's quantities by AIAA standard name, each converted to the file's units:
+
+* ``altitudeMsl`` (ft, the height the Earth model integrates), ``trueAirspeed`` (ft/s), ``mach``,
+  ``equivalentAirspeed`` (kt: true airspeed x sqrt(density ratio) of the vehicle's standard atmosphere),
+  ``angleOfAttack``, ``angleOfSideslip`` (rad), ``eulerAngle_Roll/_Pitch/_Yaw`` (rad),
+  ``bodyAngularRate_Roll/_Pitch/_Yaw`` (rad/s, the body rates of the state), ``geLatitude``,
+  ``geLongitude`` (rad);
+* ``lateralDeviationError`` (ft, + right of course), with a ``cross_track`` section: the distance right of
+  the course line through the initial position at ``cross_track.course_deg`` (along the local north and east
+  arcs from it), plus the offset in force (``cross_track.offsets: [[t_s, ft], ...]``);
+* every other input from ``commands``: ``{input: value}`` held, or ``{input: [[t_s, value], ...]}`` stepping
+  to each value at its time (file units).
+
+The outputs named in ``outputs: {<file output>: <model input>}`` become the model's inputs (converted to
+the input's unit, limited to its range); the other inputs keep their scheduled values.  The file's
+variables hold no state between steps (the F-16 laws are static), so one evaluation per step is the law.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from ..core import state as S
+from ..core.atmosphere import atmosphere
+from ..core.config_io import check_keys, require
+from ..core.kernel_data import KernelData
+from ..core.tables import DataFileError
+from ..vehicle.daveml import bind, read_daveml
+from ..vehicle.daveml_kernel import daveml_bound_rows
+from .pitch_program import clamp
+
+KT_FPS = 1852.0 / 0.3048 / 3600.0
+#: The aircraft quantities a law may read, by AIAA standard name: (column of the sources, units).
+FEEDBACK = ("altitudeMsl", "trueAirspeed", "mach", "equivalentAirspeed", "angleOfAttack", "angleOfSideslip",
+            "eulerAngle_Roll", "eulerAngle_Pitch", "eulerAngle_Yaw", "bodyAngularRate_Roll", "bodyAngularRate_Pitch",
+            "bodyAngularRate_Yaw", "geLatitude", "geLongitude", "lateralDeviationError")
+_UNITS = ("ft", "ft_s", "nd", "kt", "rad", "rad", "rad", "rad", "rad", "rad_s", "rad_s", "rad_s", "rad", "rad", "ft")
+
+
+def equivalent_airspeed_kt(vt_fps, density_slugft3, standard: str):
+    """Equivalent airspeed (kt) of a true airspeed (ft/s) at a density, sea level of ``standard``."""
+    rho_sl = float(atmosphere(0.0, standard).density_slugft3)
+    return vt_fps * np.sqrt(density_slugft3 / rho_sl) / KT_FPS
+
+
+class DaveMLLaw:
+    """``simulate``'s feedback: u = the law's outputs at (t, x), the other inputs as scheduled."""
+
+    def __init__(self, spec: dict, model, x0, src: str, base: Path):
+        check_keys(spec, {"file", "commands", "outputs", "cross_track", "names"}, src, "daveml_law")
+        self.path = base / str(require(spec, "file", src, "daveml_law"))
+        self.model = model
+        dml = read_daveml(self.path)
+        commands = dict(spec.get("commands") or {})
+        self.schedules = []
+        inputs = {name: (k, units) for k, (name, units) in enumerate(zip(FEEDBACK, _UNITS))
+                  if name != "lateralDeviationError" or spec.get("cross_track") is not None}
+        for k, (name, value) in enumerate(commands.items()):
+            if not dml.has(name):
+                raise DataFileError(src, f"daveml_law.commands.{name}", f"{self.path.name} has no such variable")
+            steps = [(0.0, float(value))] if np.isscalar(value) else [(float(t), float(v)) for t, v in value]
+            self.schedules.append(sorted(steps))
+            inputs[name] = (len(FEEDBACK) + k, dml.variable(name).units)
+        outputs = dict(require(spec, "outputs", src, "daveml_law"))
+        self.columns = []
+        for out, inp in outputs.items():
+            if inp not in model.input_names:
+                raise DataFileError(src, f"daveml_law.outputs.{out}", f"unknown input {inp!r}; inputs are "
+                                                                      f"{model.input_names}")
+            self.columns.append(model.input_index(inp))
+        units = {n: ("pct" if u in ("%",) else u) for n, u in zip(model.input_names, model.input_units)}
+        self.binding = bind(dml, inputs, {o: units[i] for o, i in outputs.items()}, dict(spec.get("names") or {}),
+                            f"{src}: daveml_law")
+        kd = KernelData()
+        self._o = self.binding.pack(kd)
+        self._kd, (self._f, self._i) = kd, kd.finish()
+        cross = spec.get("cross_track") or {}
+        check_keys(cross, {"course_deg", "offsets"}, src, "daveml_law.cross_track")
+        self.course = np.radians(float(cross.get("course_deg", 0.0)))
+        self.offsets = sorted((float(t), float(v)) for t, v in (cross.get("offsets") or []))
+        self.origin = np.asarray(x0, dtype=float)[[S.LAT, S.LON]]
+        self.u_min, self.u_max = np.asarray(model.input_min, float), np.asarray(model.input_max, float)
+
+    @staticmethod
+    def _at(steps, t):
+        value = steps[0][1] if steps else 0.0
+        for t_s, v in steps:
+            if t_s <= t + 1e-9:
+                value = v
+        return value
+
+    def sources(self, t, x) -> np.ndarray:
+        """The law's inputs (n, sources) in the product's units at time ``t`` (s) and states ``x``."""
+        x = np.atleast_2d(x)
+        ev = self.model.evaluate(x, np.zeros((x.shape[0], self.model.n_inputs)), want_outputs=True).outputs
+        earth = self.model.earth
+        m_r, n_r = earth.radii_ft(x[:, S.LAT])
+        d_north = (x[:, S.LAT] - self.origin[0]) * (m_r + x[:, S.H])
+        d_east = (x[:, S.LON] - self.origin[1]) * (n_r + x[:, S.H]) * np.cos(x[:, S.LAT])
+        cross = d_east * np.cos(self.course) - d_north * np.sin(self.course) + self._at(self.offsets, t)
+        eas_kt = equivalent_airspeed_kt(ev["vt_fps"], ev["density_slugft3"], earth.atmosphere)
+        cols = [x[:, S.H], ev["vt_fps"], ev["mach"], eas_kt, ev["alpha_rad"], ev["beta_rad"], x[:, S.PHI],
+                x[:, S.THETA], x[:, S.PSI], x[:, S.P], x[:, S.Q], x[:, S.R], x[:, S.LAT], x[:, S.LON], cross]
+        cols += [np.full(x.shape[0], self._at(s, t)) for s in self.schedules]
+        return np.stack(cols, axis=1)
+
+    def outputs(self, t, x) -> np.ndarray:
+        """The law's outputs (n, len(outputs)) in the model inputs' units."""
+        src = self.sources(t, x)
+        out = np.empty((src.shape[0], len(self.columns)))
+        counts, seen = self._kd.scratch(src.shape[0])
+        daveml_bound_rows(self._f, self._i, self._o, src, out, counts, seen)
+        return out
+
+    def __call__(self, t, x, u):
+        u = np.array(np.atleast_2d(u), dtype=float)
+        u[:, self.columns] = self.outputs(t, x)
+        return clamp(u, self.u_min, self.u_max)
