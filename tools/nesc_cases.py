@@ -102,6 +102,8 @@ def scenario(name, spec, model, result) -> dict:
         "mass": {"mass_set": "nesc_cg25"},
         "initial_state": ic,
         "controls": {n: float(v) for n, v in zip(model.input_names, u)},
+        # an accelerometer at the CG (25 % MAC): the run's plots and summary show load factors at a sensor
+        "sensors": [{"name": "cg", "bs_in": 33.96, "bl_in": 0.0, "wl_in": 0.0}],
         "daveml_law": law,
         "integration": {"method": "rk4", "rate_hz": 100.0, "duration_s": duration},
     }

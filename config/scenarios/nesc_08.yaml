@@ -4,6 +4,8 @@ description: "NESC check case 8: sphere dropped from 30,000 ft over lat 0, lon 0
 provenance: "Case definition: /work/shared/daveml/README.md (issue 24) and the simupy-flight case script nesc_case08.py: at t = 0 the sphere is at rest relative to the Earth (V_NED 0), level, heading 0, body rates 0, at geodetic height 30,000 ft over lat 0, lon 0; the wind blows east, +70 ft/s at 30,000 ft and -20 ft/s at 0 ft, linear in geodetic height between; WGS-84 rotating Earth with J2, 1976 atmosphere (the vehicle's Earth); 30 s."
 vehicle: nesc_sphere
 mass: {mass_set: default}
+sensors:
+  - {name: centre, bs_in: 0.0, bl_in: 0.0, wl_in: 0.0}
 initial_state:
   h_ft: 30000.0
   lat_deg: 0.0

@@ -27,6 +27,11 @@ controls:
   aileron: 0.0
   rudder: 0.0
   PLA1: 13.858969313305385
+sensors:
+- name: cg
+  bs_in: 33.96
+  bl_in: 0.0
+  wl_in: 0.0
 daveml_law:
   file: ../daveml/F16/F16_gnc.dml
   commands:
