@@ -1,57 +1,114 @@
-"""Compiling the physics kernels: one decorator, so every kernel is compiled and cached the same way.
+"""Compiling the physics kernels: every kernel, part and formula through one function, cached the same way.
 
-Kernels are compiled with numba ahead of their first call (an explicit
-signature), to machine code cached in :data:`CACHE_DIR` (``cache=True``), so only
-the first import of a version of the source on a machine pays the compile time.  There is no pure-Python
-fallback: a kernel that does not compile raises :class:`KernelCompileError`
-naming it.
+Three decorators say how a compiled function is called; all three compile through :func:`_jit` (numba,
+no GIL, NumPy's error model, cached in :data:`CACHE_ROOT`) and a function that does not compile raises
+:class:`KernelCompileError` naming it:
+
+* :func:`kernel`: an entry point called from Python, compiled with its signature at import or at its
+  first call;
+* :func:`part`: a per-aircraft piece that kernels call, compiled once, with its declared signature, when
+  the first kernel that calls it compiles (callers passing C-contiguous arrays use the same
+  specialization: one machine-code body per part, not one per caller's array layouts);
+* :func:`elementwise`: a formula on floats both the kernels and the NumPy API evaluate, compiled per
+  argument type.
+
+There is no pure-Python fallback.
+
+Caching per dependency chain.  numba checks a cached function against its own source only, not against
+the functions it calls nor the module constants it reads, which may live in other files.  So each
+module's kernels are cached in a folder named by the hash of that module's source and of every package
+module it imports, transitively (:func:`chain_digest`): a change to one aerodynamic model recompiles that
+model's kernels and what imports it (the model evaluation, the stepping loop), and loads everything else
+(the atmosphere, the Earth, the other models, the engines) from the cache.  The folder does not depend on
+where the package is, and the cache's stamp is that hash rather than the file's time, so a second copy of
+the same source (a colcon install, a fresh clone, another worktree) loads what the first compiled.
 """
 from __future__ import annotations
 
+import ast
+import functools
 import hashlib
 import os
+import threading
 import types
 from pathlib import Path
 
 import numba
-from numba.core import caching
+from numba.core import caching, sigutils
 
-_KERNEL_LAYERS = ("core", "vehicle", "sim")
 _PACKAGE = Path(__file__).resolve().parent.parent
+#: Where kernels are cached: ``$NUMBA_CACHE_DIR`` if set, else ``~/.cache/hsct_sim/numba``; a folder per
+#: module and dependency chain below it.
+CACHE_ROOT = os.environ.get("NUMBA_CACHE_DIR") or os.path.join(Path.home(), ".cache", "hsct_sim", "numba")
 
 
-def _cache_dir() -> str:
-    """Where the kernels are cached: a folder per version of the package's source, the same for every copy.
+def _module_file(module: str) -> Path | None:
+    """The file of package module ``module`` (dotted, from the package's parent), or None if not one."""
+    parts = module.split(".")
+    if parts[0] != _PACKAGE.name:
+        return None
+    base = _PACKAGE.joinpath(*parts[1:])
+    for candidate in (base.with_suffix(".py"), base / "__init__.py"):
+        if candidate.is_file():
+            return candidate
+    return None
 
-    numba checks a cached kernel against its own file only, not against the kernels it calls
-    in other files, so a changed engine kernel would leave a stale model kernel in the cache:
-    keying the folder by the hash of the source files of the layers that hold kernels makes any
-    change there recompile everything once.  And numba keys its caches by the file's absolute
-    path, so a second copy of the same source (a colcon install, a fresh clone) would compile
-    again: this folder does not depend on where the package is.  Under ``NUMBA_CACHE_DIR`` if
-    set, else ``~/.cache/hsct_sim/numba``.
-    """
+
+@functools.cache
+def _imports(path: Path) -> frozenset:
+    """The package modules' files ``path`` imports (every import statement, function-level ones too)."""
+    rel = path.relative_to(_PACKAGE.parent).with_suffix("").parts
+    package = rel[:-1] if path.name != "__init__.py" else rel[:-1]
+    found = set()
+    for node in ast.walk(ast.parse(path.read_bytes(), str(path))):
+        if isinstance(node, ast.Import):
+            names = [alias.name for alias in node.names]
+        elif isinstance(node, ast.ImportFrom):
+            base = list(package[:len(package) - node.level + 1]) if node.level else []
+            root = ".".join(base + ([node.module] if node.module else []))
+            names = [root] + [f"{root}.{alias.name}" for alias in node.names]
+        else:
+            continue
+        for name in names:
+            for prefix in range(1, name.count(".") + 2):   # a module's packages run their __init__ too
+                file = _module_file(".".join(name.split(".")[:prefix]))
+                if file is not None:
+                    found.add(file)
+    found.discard(path)
+    return frozenset(found)
+
+
+@functools.cache
+def chain_digest(path: Path) -> str:
+    """Hash of the source of ``path`` and of every package module it imports, transitively (16 hex digits)."""
+    seen, todo = set(), [path]
+    while todo:
+        p = todo.pop()
+        if p not in seen:
+            seen.add(p)
+            todo.extend(_imports(p))
     digest = hashlib.sha1()
-    for path in sorted(p for layer in _KERNEL_LAYERS for p in (_PACKAGE / layer).rglob("*.py")):
-        digest.update(path.relative_to(_PACKAGE).as_posix().encode())
-        digest.update(path.read_bytes())
-    root = os.environ.get("NUMBA_CACHE_DIR") or os.path.join(Path.home(), ".cache", "hsct_sim", "numba")
-    return os.path.join(root, digest.hexdigest()[:16])
-
-
-CACHE_DIR = _cache_dir()
+    for p in sorted(seen):
+        digest.update(p.relative_to(_PACKAGE).as_posix().encode() + b"\0" + p.read_bytes())
+    return digest.hexdigest()[:16]
 
 
 class _PackageCacheLocator(caching._SourceFileBackedLocatorMixin, caching._CacheLocator):
-    """numba's cache locator for this package's kernels: :data:`CACHE_DIR`, by module path within the package."""
+    """numba's cache locator for this package's kernels: by module path and :func:`chain_digest`."""
 
     def __init__(self, py_func, py_file):
         self._py_file = py_file
         self._lineno = py_func.__code__.co_firstlineno
-        self._cache_path = os.path.join(CACHE_DIR, *Path(py_file).resolve().parent.relative_to(_PACKAGE).parts)
+        source = Path(py_file).resolve()
+        self._digest = chain_digest(source)
+        self._cache_path = os.path.join(CACHE_ROOT, *source.relative_to(_PACKAGE).with_suffix("").parts,
+                                        self._digest)
 
     def get_cache_path(self):
         return self._cache_path
+
+    def get_source_stamp(self):
+        return self._digest
 
     @classmethod
     def from_function(cls, py_func, py_file):
@@ -67,30 +124,29 @@ class KernelCompileError(RuntimeError):
     """A physics kernel could not be compiled."""
 
 
-def kernel(signature: str, parallel: bool = False, on_first_call: bool = False, inline: bool = False):
-    """``@kernel("void(float64[:], float64[:, :])")``: compile the function now, cached, without the GIL.
+def _jit(fn, signature: str | None = None, parallel: bool = False, inline: bool = False):
+    """numba's compiled ``fn`` (now if ``signature`` is given, else per argument types at first use)."""
+    options = dict(cache=True, nogil=True, error_model="numpy", parallel=parallel,
+                   inline="always" if inline else "never")
+    try:
+        return (numba.njit(signature, **options) if signature else numba.njit(**options))(fn)
+    except Exception as exc:
+        raise KernelCompileError(f"numba could not compile {fn.__module__}.{fn.__qualname__}"
+                                 f"{f' ({signature})' if signature else ''}: {exc}") from exc
+
+
+def kernel(signature: str, parallel: bool = False, on_first_call: bool = False):
+    """``@kernel("void(float64[:], float64[:, :])")``: an entry point called from Python, compiled now, cached.
 
     ``parallel``: the kernel's ``numba.prange`` loops run on all cores (batches of aircraft).
     ``on_first_call``: compile it (or load it from the cache) when Python first calls it, not at import:
-    for the large entry points a run may never use (a parallel build, a batch API); such a kernel is
-    called from Python only.
-    ``inline``: kernels that call it get its body in line (numba IR inlining) instead of a call; for the
-    small per-aircraft pieces, where a call with its array arguments costs more than the arithmetic.
+    for the entry points a run may never use (a parallel build, a batch API).
     """
     def compile_(fn):
         if on_first_call:
             return _FirstCall(fn, signature, parallel)
-        return _compile(fn, signature, parallel, inline)
+        return _jit(fn, signature, parallel)
     return compile_
-
-
-def _compile(fn, signature: str, parallel: bool, inline: bool = False):
-    try:
-        return numba.njit(signature, cache=True, nogil=True, error_model="numpy", parallel=parallel,
-                          inline="always" if inline else "never")(fn)
-    except Exception as exc:
-        raise KernelCompileError(f"numba could not compile the kernel {fn.__module__}.{fn.__qualname__} "
-                                 f"({signature}): {exc}") from exc
 
 
 class _FirstCall:
@@ -99,12 +155,15 @@ class _FirstCall:
     def __init__(self, fn, signature: str, parallel: bool):
         self.__wrapped__, self.__doc__, self.__name__ = fn, fn.__doc__, fn.__name__
         self._signature, self._parallel, self._compiled = signature, parallel, None
+        self._lock = threading.Lock()
         FIRST_CALL_KERNELS.append(self)
 
     def compiled(self):
         """The compiled kernel (compiling it, or loading it from the cache, now if need be)."""
         if self._compiled is None:
-            self._compiled = _compile(self.__wrapped__, self._signature, self._parallel)
+            with self._lock:
+                if self._compiled is None:
+                    self._compiled = _jit(self.__wrapped__, self._signature, self._parallel)
         return self._compiled
 
     def __call__(self, *args):
@@ -125,17 +184,44 @@ def serial_and_parallel(signature: str, fn, name: str) -> tuple:
 
 #: Every kernel compiled at its first call, in the modules imported so far (see hsct_sim.sim.kernels).
 FIRST_CALL_KERNELS: list = []
+#: Every part, in the modules imported so far (tests/test_compiled.py compiles each with its signature).
+PARTS: list = []
 
 
 def part(signature: str, inline: bool = False):
-    """``@part("int64(float64[:], ...)")``: a per-aircraft piece that kernels call, compiled into them.
+    """``@part("int64(float64[:], ...)")``: a per-aircraft piece that kernels call.
 
-    Not compiled on its own: it costs nothing at import, and each kernel that calls it holds its
-    code.  ``signature`` says what the callers pass (numba types it from them); ``inline`` as for
-    :func:`kernel`.  Called from Python (a test), it compiles for the arguments given.
+    Compiled once, with ``signature``, when the first kernel that calls it compiles (or Python first calls
+    it), and cached; callers with other array layouts convert to it (a signature that does not fit its
+    callers fails their compilation, naming the part).  ``inline``: kernels that call it get its body in
+    line (numba IR inlining) instead of a call: only for the few-line scalar helpers, since each inlined
+    copy is typed and optimised again in every caller.
     """
+    args, return_type = sigutils.normalize_signature(signature)
+
     def compile_(fn):
-        return numba.njit(cache=True, nogil=True, error_model="numpy", inline="always" if inline else "never")(fn)
+        dispatcher = _jit(fn, inline=inline)
+        compile_any = dispatcher.compile
+
+        def compile_declared(_sig):
+            # Whatever the caller's argument types, the one declared specialization; then no others.
+            if not dispatcher.overloads:
+                try:
+                    compile_any(args)
+                except Exception as exc:
+                    raise KernelCompileError(f"numba could not compile the part {fn.__module__}.{fn.__qualname__}"
+                                             f" ({signature}): {exc}") from exc
+                got = dispatcher.overloads[args].signature.return_type
+                if got != return_type:
+                    raise KernelCompileError(f"the part {fn.__module__}.{fn.__qualname__} returns {got}, its "
+                                             f"signature says {return_type} ({signature})")
+                dispatcher.disable_compile()
+            return dispatcher.overloads[args].entry_point
+
+        dispatcher.compile = compile_declared
+        dispatcher.declared_signature = signature
+        PARTS.append(dispatcher)
+        return dispatcher
     return compile_
 
 
@@ -145,7 +231,4 @@ def elementwise(fn):
     For the few formulas both the kernels and the NumPy-level API evaluate (the Earth's figure and
     gravitation): one source, compiled per argument type on first use and cached like the kernels.
     """
-    try:
-        return numba.njit(cache=True, nogil=True, error_model="numpy")(fn)
-    except Exception as exc:   # pragma: no cover - numba rejects the decorator only on a broken install
-        raise KernelCompileError(f"numba could not wrap {fn.__module__}.{fn.__qualname__}: {exc}") from exc
+    return _jit(fn)

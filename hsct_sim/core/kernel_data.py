@@ -18,7 +18,6 @@ lowest and highest coordinate seen outside it (``seen``);
 """
 from __future__ import annotations
 
-import numba
 import numpy as np
 
 from .compiled import part
@@ -93,7 +92,8 @@ class KernelData:
         return total
 
 
-@numba.njit(cache=True, nogil=True, inline="always")
+@part("Tuple((int64, float64, int64))(float64[:], int64[:], int64, int64, float64, int64, int64, int64[:], "
+      "float64[:, :])", inline=True)
 def _locate(fdata, idata, o, d, x, slot, clamp, counts, seen):
     """Axis ``d``'s cell of coordinate ``x``: (index, fraction, number of breakpoints); counts it if outside."""
     start, size = idata[o + DESC_FIRST_AXIS + 2 * d], idata[o + DESC_FIRST_AXIS + 2 * d + 1]
@@ -111,8 +111,7 @@ def _locate(fdata, idata, o, d, x, slot, clamp, counts, seen):
     return i, t, size
 
 
-@part("void(float64[:], int64[:], int64, float64, float64, float64, float64[:], int64[:], float64[:, :])",
-        inline=True)
+@part("void(float64[:], int64[:], int64, float64, float64, float64, float64[:], int64[:], float64[:, :])")
 def stack_lookup(fdata, idata, o, x0, x1, x2, out, counts, seen):
     """Multilinear interpolation of the stack whose descriptor is at ``idata[o]``, at (x0, x1, x2)[:axes].
 

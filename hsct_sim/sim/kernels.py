@@ -37,9 +37,9 @@ def compile_all() -> list:
 def main() -> int:
     t0 = time.perf_counter()
     names = compile_all()
-    from ..core.compiled import CACHE_DIR
+    from ..core.compiled import CACHE_ROOT
     print(f"hsct_sim kernels ready ({len(names)} entry kernels and their parts) in {time.perf_counter() - t0:.1f} s, "
-          f"cached in {CACHE_DIR}")
+          f"cached under {CACHE_ROOT}")
     return 0
 
 

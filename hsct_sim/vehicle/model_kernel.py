@@ -138,7 +138,7 @@ def t_bv_into(phi, theta, psi, m):
     m[2, 0], m[2, 1], m[2, 2] = cf * st * cp + sf * sp, cf * st * sp - sf * cp, cf * ct
 
 
-@numba.njit(cache=True, nogil=True, inline="always")
+@part("float64(float64)", inline=True)
 def _guarded_cos(angle):
     """cos(angle) kept at least 1e-10 in magnitude with its own sign, eqs. [RH 2.33], [RH 2.36]."""
     c = np.cos(angle)
@@ -147,7 +147,7 @@ def _guarded_cos(angle):
     return c
 
 
-@numba.njit(cache=True, nogil=True, inline="always")
+@part("void(float64, float64, float64, float64, float64, float64, float64[:])", inline=True)
 def _cross(a0, a1, a2, b0, b1, b2, out):
     out[0] = a1 * b2 - a2 * b1
     out[1] = a2 * b0 - a0 * b2

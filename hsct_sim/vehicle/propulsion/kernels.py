@@ -78,8 +78,7 @@ def pla_forces(fdata, idata, o, thrust, f_arc):
             f_arc[i] = 0.0
 
 
-@part("void(float64[:], int64[:], int64, float64, float64, boolean, float64[:], int64[:], float64[:, :])",
-        inline=True)
+@part("void(float64[:], int64[:], int64, float64, float64, boolean, float64[:], int64[:], float64[:, :])")
 def refh_thrust_limits(fdata, idata, o, h_ft, mach, tlimit, limits, counts, seen):
     """(Tmax, Tmin) (lbf) into ``limits`` (2): the tables over (altitude, Mach) with TLIMIT, else the
     TLIMIT-off constants (section 4.4)."""
@@ -91,7 +90,7 @@ def refh_thrust_limits(fdata, idata, o, h_ft, mach, tlimit, limits, counts, seen
 
 
 @part("void(float64[:], int64[:], int64, float64[:], float64, float64, boolean, float64[:], int64[:], "
-        "float64[:, :])", inline=True)
+        "float64[:, :])")
 def refh_thrust(fdata, idata, o, states, h_ft, mach, tlimit, thrust, counts, seen):
     """Installed net thrust of each engine (lbf): T = Tmin + (Tmax - Tmin) (PLAf - PLAmin) / span (chapter 4)."""
     c = idata[o + ENG_FLOATS]
@@ -193,7 +192,7 @@ def rocket_reference_thrust(fdata, idata, o, states):
     return 0.0
 
 
-@part("void(float64[:], int64[:], int64, float64[:], float64, float64[:])", inline=True)
+@part("void(float64[:], int64[:], int64, float64[:], float64, float64[:])")
 def rocket_thrust(fdata, idata, o, states, h_ft, thrust):
     """Thrust magnitude (lbf), eq. [RK 4]: F_pref + (p_ref - p_a) A_e at the ambient pressure of ``h_ft``;
     zero with the motor off or burnt out."""
@@ -243,7 +242,7 @@ def rocket_filtered_pla(fdata, idata, o, states, plaf):
 
 
 @part("void(int64, float64[:], int64[:], int64, float64[:], float64, float64, boolean, float64[:], int64[:], "
-        "float64[:, :])", inline=True)
+        "float64[:, :])")
 def engines_thrust(kind, fdata, idata, o, states, h_ft, mach, tlimit, thrust, counts, seen):
     """Thrust of each engine (lbf) of one aircraft at altitude ``h_ft`` (ft) and Mach; ``tlimit``: TLIMIT."""
     if kind == ENGINES_REFH:
@@ -254,7 +253,7 @@ def engines_thrust(kind, fdata, idata, o, states, h_ft, mach, tlimit, thrust, co
         rocket_thrust(fdata, idata, o, states, h_ft, thrust)
 
 
-@part("void(int64, float64[:], int64[:], int64, float64[:], float64[:], float64[:])", inline=True)
+@part("void(int64, float64[:], int64[:], int64, float64[:], float64[:], float64[:])")
 def engines_forces(kind, fdata, idata, o, thrust, states, f_arc):
     """Force and moment (6) about the ARC, body axes (lbf, ft-lbf), of the engines' thrusts (lbf)."""
     if kind == ENGINES_ROCKET:
@@ -266,7 +265,7 @@ def engines_forces(kind, fdata, idata, o, thrust, states, f_arc):
             f_arc[i] = 0.0
 
 
-@part("void(int64, float64[:], int64[:], int64, float64[:], float64[:], float64[:])", inline=True)
+@part("void(int64, float64[:], int64[:], int64, float64[:], float64[:], float64[:])")
 def engines_rates(kind, fdata, idata, o, states, inputs, state_dot):
     """d/dt of the engine states of one aircraft at its engine inputs."""
     if kind == ENGINES_REFH:
@@ -277,7 +276,7 @@ def engines_rates(kind, fdata, idata, o, states, inputs, state_dot):
         rocket_rates(fdata, idata, o, states, inputs, state_dot)
 
 
-@part("void(int64, float64[:], int64[:], int64, float64[:], float64[:])", inline=True)
+@part("void(int64, float64[:], int64[:], int64, float64[:], float64[:])")
 def engines_filtered_pla(kind, fdata, idata, o, states, plaf):
     """Each engine's filtered PLA (deg; the throttle or the motor's thrust command, %)."""
     if kind == ENGINES_REFH:

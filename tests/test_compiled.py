@@ -1,0 +1,66 @@
+"""The kernels' compilation: each part has one specialization, its declared signature; caches per dependency chain.
+
+A part compiled once per caller's array layouts cost most of the cold compile (the engines' evaluation four
+times, the thrust range three times: 525 s of compile events, 148 s after); a change to one aerodynamic
+model recompiled every kernel because the cache folder was keyed by all the sources.
+"""
+from pathlib import Path
+
+import pytest
+
+from hsct_sim.core import compiled
+from hsct_sim.sim.kernels import compile_all
+
+PKG = compiled._PACKAGE
+
+
+@pytest.fixture(scope="module")
+def parts():
+    compile_all()
+    for p in compiled.PARTS:          # the parts no kernel calls (helpers, inlined ones) compile here
+        p.compile(None)
+    return compiled.PARTS
+
+
+def test_every_part_compiles_with_its_declared_signature_and_nothing_else(parts):
+    assert len(parts) > 30
+    for p in parts:
+        assert len(p.overloads) == 1, (p.py_func.__qualname__, list(p.overloads))
+        assert [str(t) for t in p.signatures[0]] == [str(t) for t in compiled.sigutils.normalize_signature(
+            p.declared_signature)[0]]
+
+
+def test_a_part_whose_signature_does_not_fit_is_refused():
+    @compiled.part("int64(float64)")
+    def half(x):
+        return x / 2.0                  # a float, not the int64 the signature says
+
+    with pytest.raises(compiled.KernelCompileError, match="returns float64"):
+        half(1.0)
+
+
+def _closure(path):
+    seen, todo = set(), [path]
+    while todo:
+        p = todo.pop()
+        if p not in seen:
+            seen.add(p)
+            todo.extend(compiled._imports(p))
+    return {p.relative_to(PKG).as_posix() for p in seen}
+
+
+def test_a_kernels_cache_follows_its_own_dependency_chain_only():
+    model = _closure(PKG / "vehicle" / "model_kernel.py")
+    assert {"vehicle/aero/refh.py", "vehicle/propulsion/kernels.py", "core/atmosphere.py"} <= model
+    # A change to an aerodynamic model leaves the atmosphere, the Earth, the engines and turbulence cached.
+    for leaf in ("core/atmosphere.py", "core/earth.py", "vehicle/propulsion/kernels.py", "core/turbulence.py"):
+        assert "vehicle/aero/refh.py" not in _closure(PKG / leaf), leaf
+    assert "sim/fixed_step.py" not in model
+
+
+def test_the_cache_folder_names_module_and_chain_not_the_checkout():
+    from hsct_sim.core import atmosphere
+    locator = compiled._PackageCacheLocator(atmosphere.atmosphere_point.py_func, atmosphere.__file__)
+    digest = compiled.chain_digest(Path(atmosphere.__file__).resolve())
+    assert locator.get_cache_path() == str(Path(compiled.CACHE_ROOT, "core", "atmosphere", digest))
+    assert locator.get_source_stamp() == digest           # not the file's time: a fresh clone loads the cache
