@@ -103,6 +103,11 @@ class Atmosphere(NamedTuple):
     kinematic_viscosity_ft2s: np.ndarray  # nu = mu / rho
 
 
+# atmosphere_point's output row: the fields of Atmosphere in order (R, psf, slug/ft^3, ft/s, -, slug/(ft s), ft^2/s).
+(ATM_TEMPERATURE, ATM_PRESSURE, ATM_DENSITY, ATM_SOUND_SPEED, ATM_DENSITY_RATIO, ATM_VISCOSITY,
+ ATM_KINEMATIC_VISCOSITY, ATM_SIZE) = range(8)
+
+
 def geopotential_altitude_ft(h_ft):
     """Geopotential altitude H (ft') of geometric altitude h (ft): H = r0 h / (r0 + h)."""
     r0_ft = R0_M / _FT_M

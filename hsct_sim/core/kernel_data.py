@@ -27,6 +27,22 @@ DESC_AXES, DESC_TABLES, DESC_CLAMP, DESC_VALUES, DESC_SLOT, DESC_FIRST_AXIS = ra
 MAX_AXES = 3
 
 
+def layout(namespace: dict, prefix: str) -> tuple:
+    """The field names of a record whose offsets are the module constants ``<prefix>*`` (``<prefix>SIZE`` its
+    size), in offset order; the offsets must run 0, 1, ... without a gap or a repeat."""
+    fields = sorted((v, k) for k, v in namespace.items() if k.startswith(prefix) and k != prefix + "SIZE"
+                    and isinstance(v, int))
+    if [v for v, _ in fields] != list(range(len(fields))) or namespace.get(prefix + "SIZE", len(fields)) != len(fields):
+        raise ValueError(f"the {prefix}* offsets are not 0..n-1 with {prefix}SIZE = n: {fields}")
+    return tuple(k for _, k in fields)
+
+
+def _check_record(fields: tuple, values: dict) -> None:
+    missing, extra = [f for f in fields if f not in values], [k for k in values if k not in fields]
+    if missing or extra:
+        raise ValueError(f"a record of {', '.join(fields)}: missing {missing or 'none'}, unknown {extra or 'none'}")
+
+
 class KernelData:
     """Builder of ``fdata``/``idata``: components append their numbers and tables and keep the offsets."""
 
@@ -52,6 +68,21 @@ class KernelData:
     def set_int(self, offset: int, value: int) -> None:
         """Fill in an int reserved earlier (a header written before the data it points to)."""
         self._i[offset] = int(value)
+
+    def reserve(self, fields: tuple) -> int:
+        """Room for an int record of ``fields`` (see :func:`layout`), to :meth:`fill` once its data are written."""
+        return self.ints([0] * len(fields))
+
+    def fill(self, offset: int, fields: tuple, **values) -> None:
+        """Write the int record reserved at ``offset`` by field name; refuse a missing or an extra field."""
+        _check_record(fields, values)
+        for i, name in enumerate(fields):
+            self._i[offset + i] = int(values[name])
+
+    def float_record(self, fields: tuple, **values) -> int:
+        """Append a float record by field name (refusing a missing or an extra field); return its offset."""
+        _check_record(fields, values)
+        return self.floats([float(values[name]) for name in fields])
 
     def table_stack(self, stack) -> int:
         """Store a :class:`~hsct_sim.core.tables.TableStack`; return its descriptor's offset in ``idata``."""

@@ -19,9 +19,10 @@ import numba
 import numpy as np
 
 from ..core import state as S
-from ..core.compiled import part, serial_and_parallel
+from ..core.compiled import kernel, part, serial_and_parallel
 from ..core.turbulence import dryden_step
-from ..vehicle.model_kernel import evaluate_aircraft
+from ..vehicle.model_kernel import MH_W_STAGES, PARALLEL_FROM_AIRCRAFT, evaluate_aircraft
+from ..vehicle.propulsion.kernels import clip
 
 EULER, RK4 = 0, 1
 _METHODS = {"euler": EULER, "rk4": RK4}
@@ -33,53 +34,91 @@ def method_code(name: str) -> int | None:
 
 
 @part("int64(float64[:], float64[:], float64[:], float64[:], float64[:], int64[:], float64[:], int64, float64, "
-      "boolean, float64[:], float64[:], float64[:, :], int64[:], float64[:, :])")
-def advance_aircraft(x, u, wind, gust, fdata, idata, dispersion, method, dt_s, want_outputs, x_new, out, m_total,
-                     counts, seen):
-    """One step of one aircraft from ``x`` into ``x_new``; outputs at the step's start into ``out``.
+      "boolean, float64[:], float64[:], float64[:], float64[:, :], int64[:], float64[:, :], float64[::1])")
+def advance_aircraft(x, u, wind, gust, fdata, idata, dispersion, method, dt_s, want_outputs, xdot, x_new, out, m_total,
+                     counts, seen, ws):
+    """One step of one aircraft from ``x`` into ``x_new``; the derivative and outputs at the step's start into
+    ``xdot`` and ``out``; ``ws`` its workspace row (:func:`hsct_sim.vehicle.model_kernel.workspace`), which
+    also holds the RK4 stages.
 
     Returns the model's status (non-zero: the state was refused), or -1 if the new state is not finite.
     """
     n = x.size
-    k1 = np.empty(n)
-    status = evaluate_aircraft(x, u, wind, gust, fdata, idata, dispersion, want_outputs, k1, out, m_total, counts, seen)
+    status = evaluate_aircraft(x, u, wind, gust, fdata, idata, dispersion, want_outputs, xdot, out, m_total, counts,
+                               seen, ws)
     if status != 0:
         return status
     if method == EULER:
         for i in range(n):
-            x_new[i] = x[i] + dt_s * k1[i]
+            x_new[i] = x[i] + dt_s * xdot[i]
     else:
-        k2, k3, k4, xs = np.empty(n), np.empty(n), np.empty(n), np.empty(n)
+        st = idata[MH_W_STAGES]
+        k2, k3, k4, xs = ws[st:st + n], ws[st + n:st + 2 * n], ws[st + 2 * n:st + 3 * n], ws[st + 3 * n:st + 4 * n]
         for i in range(n):
-            xs[i] = x[i] + 0.5 * dt_s * k1[i]
-        status = evaluate_aircraft(xs, u, wind, gust, fdata, idata, dispersion, False, k2, out, m_total, counts, seen)
+            xs[i] = x[i] + 0.5 * dt_s * xdot[i]
+        status = evaluate_aircraft(xs, u, wind, gust, fdata, idata, dispersion, False, k2, out, m_total, counts, seen,
+                                   ws)
         for i in range(n):
             xs[i] = x[i] + 0.5 * dt_s * k2[i]
-        status |= evaluate_aircraft(xs, u, wind, gust, fdata, idata, dispersion, False, k3, out, m_total, counts, seen)
+        status |= evaluate_aircraft(xs, u, wind, gust, fdata, idata, dispersion, False, k3, out, m_total, counts, seen,
+                                    ws)
         for i in range(n):
             xs[i] = x[i] + dt_s * k3[i]
-        status |= evaluate_aircraft(xs, u, wind, gust, fdata, idata, dispersion, False, k4, out, m_total, counts, seen)
+        status |= evaluate_aircraft(xs, u, wind, gust, fdata, idata, dispersion, False, k4, out, m_total, counts, seen,
+                                    ws)
         if status != 0:
             return -1
         for i in range(n):
-            x_new[i] = x[i] + (dt_s / 6.0) * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
+            x_new[i] = x[i] + (dt_s / 6.0) * (xdot[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
     for i in range(n):
         if not np.isfinite(x_new[i]):
             return -1
     return 0
 
 
-def _run_steps(x, u_steps, wind, noise, z_u, s_lat, gust_scale, tf, ti, to, turbulent, fdata, idata, dispersion, method,
-               dt_s, record_every, rec_x, rec_out, counts, seen, tcounts, tseen, slot_steps, status):
+@kernel("int64(float64[:, :], float64[:, :], float64[:, :], float64[:, :], float64[:], int64[:], float64[:, :], int64, "
+        "float64, float64[:, :], float64[:, :], float64[:, :], float64[:, :], float64[:, :], float64[:, :, :], "
+        "int64[:, :], float64[:, :, :], int64[:], float64[:, ::1])", on_first_call=True)
+def step_rows(x, u_cmd, wind, gust, fdata, idata, dispersion, method, dt_s, input_limits, u, xdot, x_new, out, m_total,
+              counts, seen, status, ws):
+    """One step of each aircraft, what a Python loop calls once per step: the commanded inputs ``u_cmd`` limited
+    to their travel (``input_limits`` rows min, max; into ``u``), the evaluation with outputs at the step's
+    start (``xdot``, ``out``, ``m_total``) and the state advanced (``x_new``), all into the caller's arrays.
+
+    Returns 1 if an input was limited or is not finite (the caller notes which), else 0; ``status`` per
+    aircraft as :func:`advance_aircraft`'s.
+    """
+    limited = 0
+    for a in range(x.shape[0]):
+        for i in range(u.shape[1]):
+            c = u_cmd[a, i]
+            v = clip(c, input_limits[0, i], input_limits[1, i])
+            if not v == c:          # a NaN command never compares equal
+                limited = 1
+            u[a, i] = v
+        status[a] = advance_aircraft(x[a], u[a], wind[a], gust[a], fdata, idata, dispersion[a % dispersion.shape[0]],
+                                     method, dt_s, True, xdot[a], x_new[a], out[a], m_total[a], counts[a], seen[a],
+                                     ws[a])
+    return limited
+
+
+def _run_steps(x, u_steps, wind, model, turbulence, stepping, records, lookups, status, ws):
     """Take the steps of ``u_steps`` (steps, n, n_inputs) from ``x`` (n, n_states, updated); return how many.
 
-    ``rec_x``/``rec_out`` get the state and outputs at the start of every ``record_every``-th step;
-    ``slot_steps`` (slots, 2) the first and last step a lookup went outside a grid (-1: none);
-    ``status`` the failing aircraft's status (see :func:`advance_aircraft`).
+    The arguments are grouped as :func:`run_steps` documents them.  ``records`` (states, outputs) get the
+    state and outputs at the start of every ``record_every``-th step; ``lookups`` the model's out-of-grid
+    counts and the first and last step a lookup went outside a grid per slot (-1: none); ``status`` the
+    failing aircraft's status (see :func:`advance_aircraft`); ``ws`` the workspace rows.
     """
+    fdata, idata, dispersion = model
+    turbulent, noise, z_u, s_lat, gust_scale, tf, ti, to, tcounts, tseen = turbulence
+    method, dt_s, record_every = stepping
+    rec_x, rec_out = records
+    counts, seen, slot_steps = lookups
     n, n_states = x.shape
     n_out = rec_out.shape[2]
     x_new = np.empty((n, n_states))
+    xdot = np.empty((n, n_states))
     out = np.empty((n, n_out))
     m_total = np.empty((n, 6, 6))
     gust = np.zeros((n, 3))
@@ -95,8 +134,8 @@ def _run_steps(x, u_steps, wind, noise, z_u, s_lat, gust_scale, tf, ti, to, turb
                 for i in range(3):
                     gust[a, i] *= gust_scale[a]
             status[a] = advance_aircraft(x[a], u_steps[k, a], wind[a], gust[a], fdata, idata,
-                                         dispersion[a % dispersion.shape[0]], method, dt_s, record, x_new[a], out[a],
-                                         m_total[a], counts[a], seen[a])
+                                         dispersion[a % dispersion.shape[0]], method, dt_s, record, xdot[a], x_new[a],
+                                         out[a], m_total[a], counts[a], seen[a], ws[a])
         for a in range(n):
             if status[a] != 0:
                 return k
@@ -122,19 +161,31 @@ def _run_steps(x, u_steps, wind, noise, z_u, s_lat, gust_scale, tf, ti, to, turb
     return u_steps.shape[0]
 
 
-
-_SIGNATURE = ("int64(float64[:, :], float64[:, :, :], float64[:, :], float64[:, :, :], float64[:], float64[:, :, :], "
-              "float64[:], float64[:], int64[:], int64, boolean, float64[:], int64[:], float64[:, :], int64, float64, "
-              "int64, float64[:, :, :], "
-              "float64[:, :, :], int64[:, :], float64[:, :, :], int64[:, :], float64[:, :, :], int64[:, :], int64[:])")
+# The groups of arguments, as numba types them.
+MODEL_ARGS = "Tuple((float64[:], int64[:], float64[:, :]))"                 # fdata, idata, dispersion rows
+TURBULENCE_ARGS = ("Tuple((boolean, float64[:, :, :], float64[:], float64[:, :, :], float64[:], float64[:], "
+                   "int64[:], int64, int64[:, :], float64[:, :, :]))")
+STEPPING_ARGS = "Tuple((int64, float64, int64))"                              # method, dt_s, record_every
+RECORD_ARGS = "Tuple((float64[:, :, :], float64[:, :, :]))"                   # states, outputs
+LOOKUP_ARGS = "Tuple((int64[:, :], float64[:, :, :], int64[:, :]))"           # counts, seen, slot_steps
+_SIGNATURE = (f"int64(float64[:, :], float64[:, :, :], float64[:, :], {MODEL_ARGS}, {TURBULENCE_ARGS}, "
+              f"{STEPPING_ARGS}, {RECORD_ARGS}, {LOOKUP_ARGS}, int64[:], float64[:, ::1])")
 
 
 #: The loop on one thread, and with the aircraft of each step spread over the cores; a batch needs enough
 #: aircraft to pay for starting the threads at every step (see :data:`PARALLEL_FROM`).
 run_steps_serial, run_steps_parallel = serial_and_parallel(_SIGNATURE, _run_steps, "run_steps")
-PARALLEL_FROM = 256
+PARALLEL_FROM = PARALLEL_FROM_AIRCRAFT
 
 
-def run_steps(x, *args):
-    """:func:`_run_steps` (its arguments), in parallel over aircraft for batches of :data:`PARALLEL_FROM` or more."""
-    return (run_steps_parallel if x.shape[0] >= PARALLEL_FROM else run_steps_serial)(x, *args)
+def run_steps(x, u_steps, wind, model, turbulence, stepping, records, lookups, status, ws):
+    """:func:`_run_steps`, in parallel over aircraft for batches of :data:`PARALLEL_FROM` or more.
+
+    ``x`` (n, n_states), ``u_steps`` (steps, n, n_inputs) applied inputs, ``wind`` (n, 3) ft/s NED;
+    ``model`` (fdata, idata, dispersion rows); ``turbulence`` (on, noise (steps, n, 3), the Dryden filters'
+    states z_u (n,) and s_lat (n, 2, 2), gust scale (n,), the Dryden tables' fdata, idata and offset, their
+    out-of-grid counts and seen); ``stepping`` (method code, dt_s, record_every); ``records`` (states, outputs);
+    ``lookups`` (counts, seen, slot_steps); ``status`` (n,); ``ws`` the workspace rows.
+    """
+    run = run_steps_parallel if x.shape[0] >= PARALLEL_FROM else run_steps_serial
+    return run(x, u_steps, wind, model, turbulence, stepping, records, lookups, status, ws)

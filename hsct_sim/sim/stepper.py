@@ -22,7 +22,8 @@ from ..core.kernel_data import KernelData
 from ..core.tables import TableExcursions
 from ..core.turbulence import DrydenTurbulence
 from ..vehicle.model import AircraftModel
-from .fixed_step import method_code, run_steps
+from ..vehicle.model_kernel import workspace
+from .fixed_step import method_code, run_steps, step_rows
 
 # What the compiled loop takes for turbulence when there is none.
 _NO_TURBULENCE = (KernelData(), 0) + KernelData().finish()
@@ -82,11 +83,13 @@ class Stepper:
         self.x = np.zeros((1, model.n_states))
         self.t0, self.k = 0.0, 0
         self._gust = None
+        self._one, self._x_next, self._wind = None, None, None
 
     def reset(self, x, t0: float = 0.0) -> None:
         self.x = np.atleast_2d(np.array(x, dtype=float))
         self.t0, self.k = float(t0), 0
         self._gust = None
+        self._x_next = None
         self._check_finite(self.x, "state")
 
     @property
@@ -161,6 +164,57 @@ class Stepper:
         self.k += 1
         self._gust = None
 
+    def step_now(self, u_cmd):
+        """The step with commanded inputs ``u_cmd`` (n, n_inputs) in one compiled call (fixed-step Euler or RK4,
+        :func:`hsct_sim.sim.fixed_step.step_rows`): the applied inputs, the evaluation at the step's start
+        and the state at its end, into arrays kept for the next step.  Returns (applied inputs, Evaluation);
+        :meth:`commit` takes the step.  A limited or non-finite input, a refused state or a non-finite
+        result goes through :meth:`applied`/:meth:`evaluate`/:meth:`advance`, which note it or name it."""
+        n = self.x.shape[0]
+        if self._one is None or self._one[0].shape[0] != n:
+            model = self.model
+            kd, fdata, idata = model.kernel_data
+            counts, seen = kd.scratch(n)
+            self._one = (np.empty((n, model.n_inputs)), np.empty((n, model.n_states)), np.empty((n, model.n_states)),
+                         np.empty((n, model.n_outputs)), np.empty((n, 6, 6)), counts, seen, np.zeros(n, np.int64),
+                         workspace(idata, n), np.zeros((n, 3)), np.vstack([self.input_min, self.input_max]))
+        u, xdot, x_new, out, m_total, counts, seen, status, ws, no_gust, limits = self._one
+        kd, fdata, idata = self.model.kernel_data
+        gust = self.gust
+        wind = self._wind_rows(n)
+        limited = step_rows(self.x, u_cmd, wind, no_gust if gust is None else gust, fdata, idata, self.model.dispersion,
+                            method_code(self.method), self.dt_s, limits, u, xdot, x_new, out, m_total, counts, seen,
+                            status, ws)
+        if counts.any():
+            kd.absorb(counts, seen)
+            counts[...], seen[...] = kd.scratch(n)
+        if limited:
+            self.applied(u_cmd)          # notes which inputs were limited; names a non-finite one
+        if status.any():
+            u = self.applied(u_cmd)
+            self._x_next = None
+            return u, self.evaluate(u)
+        self._x_next = x_new
+        return u.copy(), self.model.evaluation(xdot.copy(), m_total.copy(), out.copy())
+
+    def commit(self, u, ev) -> None:
+        """Take the step :meth:`step_now` computed (or, after a fall-back, :meth:`advance` it)."""
+        if self._x_next is None:
+            self.advance(u, ev)
+            return
+        self.excursions.mark(self.t)
+        self.x = self._x_next.copy()
+        self._x_next = None
+        self.k += 1
+        self._gust = None
+
+    def _wind_rows(self, n):
+        if self._wind is None or self._wind.shape[0] != n:
+            self._wind = np.zeros((n, 3))
+            if self.wind_ned_fps is not None:
+                self._wind[...] = self.wind_ned_fps
+        return self._wind
+
     @property
     def compiled(self) -> bool:
         """Whether :meth:`advance_many` can take this stepper's steps (fixed-step Euler or RK4)."""
@@ -197,9 +251,10 @@ class Stepper:
             z_u, s_lat, noise, scale = np.zeros(n), np.zeros((n, 2, 2)), np.zeros((1, 1, 3)), np.ones(n)
         tcounts, tseen = tkd.scratch(n)
         x = np.array(self.x, dtype=float)
-        done = run_steps(x, u_steps, wind, noise, z_u, s_lat, scale, tf, ti, toffset, turb is not None, fdata, idata,
-                         model.dispersion, method_code(self.method), self.dt_s, record_every, rec_x, rec_out, counts,
-                         seen, tcounts, tseen, slot_steps, status)
+        done = run_steps(x, u_steps, wind, (fdata, idata, model.dispersion),
+                         (turb is not None, noise, z_u, s_lat, scale, tf, ti, toffset, tcounts, tseen),
+                         (method_code(self.method), self.dt_s, record_every), (rec_x, rec_out),
+                         (counts, seen, slot_steps), status, workspace(idata, n))
         kd.absorb(counts, seen)
         tkd.absorb(tcounts, tseen)
         self.excursions.note_steps(kd, slot_steps, self.t, self.dt_s)
@@ -309,14 +364,23 @@ class SimEngine:
         return np.zeros((1, 3)) if gust is None else gust
 
     def evaluation(self):
-        """Model evaluation (derivative and outputs) at the current step with the held inputs (cached)."""
+        """Model evaluation (derivative and outputs) at the current step with the held inputs (cached).
+
+        With a fixed-step integrator the step's end is computed in the same compiled call
+        (:meth:`Stepper.step_now`), for :meth:`step` to take."""
         if self._ev is None:
-            self._u_applied = self.stepper.applied(self.u[None, :])
-            self._ev = self.stepper.evaluate(self._u_applied)
+            if self.stepper.compiled:
+                self._u_applied, self._ev = self.stepper.step_now(self.u[None, :])
+            else:
+                self._u_applied = self.stepper.applied(self.u[None, :])
+                self._ev = self.stepper.evaluate(self._u_applied)
         return self._ev
 
     def step(self) -> None:
         """Advance one step with the held inputs; refuse (state unchanged) if it would not be finite."""
         ev = self.evaluation()
-        self.stepper.advance(self._u_applied, ev)
+        if self.stepper.compiled:
+            self.stepper.commit(self._u_applied, ev)
+        else:
+            self.stepper.advance(self._u_applied, ev)
         self._ev = None

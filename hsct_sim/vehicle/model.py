@@ -44,10 +44,6 @@ from . import model_kernel as K
 from .mass import MS_SIZE, MassModel, MassProperties, mass_row
 from .vehicle import Vehicle
 
-# From this many aircraft a batch is evaluated on all cores: below it waking the threads costs more than
-# they save (measured with 87 aircraft, a linear model: 1.1 ms on one thread, 10 ms on two of a busy machine).
-_PARALLEL_FROM = 256
-
 
 @dataclass(frozen=True)
 class ModelOptions:
@@ -238,15 +234,20 @@ class AircraftModel:
         xdot, out = np.empty((n, self.n_states)), np.empty((n, len(self._output_names)))
         m_total, status = np.empty((n, 6, 6)), np.empty(n, dtype=np.int64)
         counts, seen = kd.scratch(n)
-        run = K.evaluate_batch if n >= _PARALLEL_FROM else K.evaluate_serial
+        run = K.evaluate_batch if n >= K.PARALLEL_FROM_AIRCRAFT else K.evaluate_serial
         outside = run(x, u, wind, gust, fdata, idata, self.dispersion, want_outputs, xdot, out, m_total, counts, seen,
-                      status)
+                      status, K.workspace(idata, n))
         if outside < 0:
             check_altitude(x[status != 0, S.H])
         if outside:
             kd.absorb(counts, seen)
         if not want_outputs:
             return Evaluation(xdot, mass_matrix=m_total)
+        return self.evaluation(xdot, m_total, out)
+
+    def evaluation(self, xdot, m_total, out) -> Evaluation:
+        """The :class:`Evaluation` of a compiled evaluation's arrays (``out``: the kernel's output rows, copied
+        if columns are left out, else kept)."""
         if len(self._output_columns) < out.shape[1]:
             out = out[:, [j for j, _ in self._output_columns]]
         return Evaluation(xdot, None, m_total, out, self._output_keys)

@@ -21,11 +21,21 @@ import numba
 import numpy as np
 
 from ..core import state as S
-from ..core.atmosphere import H_MAX_FT, H_MIN_FT, atmosphere_point
+from ..core.atmosphere import (
+    ATM_DENSITY,
+    ATM_PRESSURE,
+    ATM_SIZE,
+    ATM_SOUND_SPEED,
+    ATM_TEMPERATURE,
+    H_MAX_FT,
+    H_MIN_FT,
+    atmosphere_point,
+)
 from ..core.compiled import part, serial_and_parallel
 from ..core.earth import j2_gravity_ned, radii_of_curvature
-from ..core.kernel_data import KernelData
+from ..core.kernel_data import KernelData, layout
 from ..core.rigid_body import accelerations_one
+from .aero.coefficients import AI_ALPHA, AI_BETA, AI_H, AI_MACH, AI_P, AI_Q, AI_QBAR, AI_R, AI_THRUST, AI_VT, AI_WEIGHT
 from .aero.forces import MIN_SPEED_FPS, aero_forces_one
 from .aero.kernels import N_AERO_INPUTS, N_COEFFICIENTS, aero_coefficients
 from .mass import MS_CG, MS_INERTIA, MS_MASS, MS_R_ARC, MS_SIZE, MS_WEIGHT, MS_XCG_PMAC, mass_at
@@ -39,14 +49,22 @@ from .propulsion.kernels import (
     refh_thrust_limits,
 )
 
-# Earth kinds and the Earth's floats (offset MH_EARTH in fdata).
+# Earth kinds and the Earth's float record (offset MH_EARTH in fdata).
 EARTH_ROUND, EARTH_FLAT, EARTH_WGS84 = range(3)
 (E_KIND, E_OMEGA, E_RADIUS, E_G0, E_GRAVITY_CONSTANT, E_ACCEL_SEA_LEVEL, E_A, E_E2, E_GM, E_J2,
  E_SIZE) = range(11)
-# The model header in idata, from offset 0.
+EARTH_RECORD = layout(globals(), "E_")
+# The model header in idata, from offset 0; the MH_W_* fields are where the per-vehicle sections of the
+# workspace row start (see W_* below) and MH_W_SIZE its width.
 (MH_EARTH, MH_MASS, MH_AERO_KIND, MH_AERO, MH_ENGINE_KIND, MH_ENGINES, MH_N_SURFACES, MH_N_ENGINE_INPUTS,
  MH_N_ENGINE_STATES, MH_N_ENGINES, MH_PROPELLANT, MH_N_PROPELLANT, MH_GEOMETRY, MH_SENSORS, MH_N_SENSORS,
- MH_RIGID, MH_TLIMIT, MH_REPORT_FORM, MH_N_OUTPUTS, MH_DISPERSED, MH_ENGINE_LIMITS, MH_SIZE) = range(22)
+ MH_RIGID, MH_TLIMIT, MH_REPORT_FORM, MH_N_OUTPUTS, MH_DISPERSED, MH_ENGINE_LIMITS, MH_N_STATES, MH_N_SLOTS,
+ MH_W_THRUST, MH_W_PLAF, MH_W_SURFACES, MH_W_LIMITS, MH_W_SETTLED, MH_W_SLOTS, MH_W_STAGES, MH_W_SIZE,
+ MH_SIZE) = range(32)
+MODEL_HEADER = layout(globals(), "MH_")
+# The geometry's floats (offset MH_GEOMETRY): reference area ft^2, span ft, mean chord ft.
+G_S, G_B, G_CBAR, G_SIZE = range(4)
+GEOMETRY_RECORD = layout(globals(), "G_")
 
 # Per-aircraft variations of a batch (Monte Carlo runs), one row per aircraft: the mass properties
 # (mass_at's MS_* order), multipliers of the six steady coefficients (CD CY CL Cl Cm Cn) and of the
@@ -55,6 +73,45 @@ D_MASS, D_AERO, D_THRUST, D_SIZE = 0, MS_SIZE, MS_SIZE + 6, MS_SIZE + 7
 DISPERSED_MASS, DISPERSED_AERO, DISPERSED_THRUST = 1, 2, 4
 
 STATUS_OK, STATUS_ALTITUDE = 0, 1
+
+#: From this many aircraft a batch is evaluated or stepped on all cores: below it waking the threads costs more
+#: than they save (measured with 87 aircraft, a linear model: 1.1 ms on one thread, 10 ms on two of a busy machine).
+PARALLEL_FROM_AIRCRAFT = 256
+
+# The workspace row of one aircraft (float64, C-contiguous): each part of evaluate_aircraft writes its results
+# here for the parts after it, at these offsets; the per-vehicle sections follow at the MH_W_* offsets.
+W_MASS = 0                                   # mass_at's row (MS_*), chapter 5
+W_TBV = W_MASS + MS_SIZE                     # [T_BV] (3, 3) row-major, [RH 2.2]
+W_ATM = W_TBV + 9                            # atmosphere_point's row (ATM_*)
+W_RADII = W_ATM + ATM_SIZE                   # meridian and prime-vertical radii (ft)
+W_AIR_MASS = W_RADII + 2                     # the air mass's velocity, body axes (ft/s), [RH 3.1]
+W_EARTH_RATE = W_AIR_MASS + 3                # the Earth's rate, body axes (rad/s), [RH 2.1]
+W_AIR_RATES = W_EARTH_RATE + 3               # body rates relative to the air mass (rad/s)
+W_VEL_AIR = W_AIR_RATES + 3                  # air-relative velocity at the CG, body axes (ft/s)
+W_VEL_ARC = W_VEL_AIR + 3                    # ... at the ARC, [RH 3.2]
+(W_VT_CG, W_VT_ARC, W_ALPHA_CG, W_BETA_CG, W_ALPHA_ARC, W_BETA_ARC, W_MACH, W_QBAR) = range(W_VEL_ARC + 3,
+                                                                                       W_VEL_ARC + 11)
+W_V_NED = W_QBAR + 1                         # inertial velocity, local NED (ft/s), [RH 2.30]
+W_V_EAST_REL = W_V_NED + 3                   # east velocity relative to the ground (ft/s), [RH 2.32]
+W_POSITION_RATES = W_V_EAST_REL + 1          # lon_dot, lat_dot (rad/s), h_dot (ft/s), [RH 2.31-2.33]
+W_RATES_LOCAL = W_POSITION_RATES + 3         # body rates relative to the local frame (rad/s), [RH 2.35]
+W_CORRECTION = W_RATES_LOCAL + 3             # the air-relative acceleration's terms (6), model.py
+W_F_PROP = W_CORRECTION + 6                  # propulsive force and moment at the CG (lbf, ft-lbf)
+W_F_ARC = W_F_PROP + 6                       # ... about the ARC
+W_THRUST_TOTAL = W_F_ARC + 6                 # the engines' thrust, summed (lbf)
+W_AERO_IN = W_THRUST_TOTAL + 1               # the aero models' inputs (AI_*), table 3.3
+W_COEF = W_AERO_IN + N_AERO_INPUTS           # the coefficients (AeroCoefficients order)
+W_F_AERO = W_COEF + N_COEFFICIENTS           # steady aerodynamic force and moment at the CG, [RH 3.8-3.13]
+W_M_APPARENT = W_F_AERO + 6                  # [M]_A (6, 6), [RH 3.31]
+W_GRAVITY = W_M_APPARENT + 36                # gravity north, down, magnitude (ft/s^2), [RH 2.5-2.6]
+W_F_APPLIED = W_GRAVITY + 3                  # every force but the inertial one, at the CG, [RH 2.29]
+W_INERTIA = W_F_APPLIED + 6                  # the inertia tensor (3, 3) (slug ft^2)
+W_M_INERTIAL = W_INERTIA + 9                 # [M]_I (6, 6), [RH 2.13]
+W_REPORT_EARTH = W_M_INERTIAL + 36           # the Earth rate eq. [RH 2.3] as printed adds (zeros: inertial form)
+W_VDOT = W_REPORT_EARTH + 3                  # {V_dot}, [RH 2.29]
+W_N_CG = W_VDOT + 6                          # load factors at the CG (g), [RH 6.1]
+W_VEC = W_N_CG + 3                           # three vectors of scratch (cross products)
+W_FIXED = W_VEC + 9
 
 #: The outputs every vehicle has, in the order of the kernel's output row; then, per vehicle, the ECEF
 #: position (curved Earth), the aerodynamic and propulsive forces, per engine thrust and filtered PLA,
@@ -68,9 +125,9 @@ BASE_OUTPUTS = (
     "mass_slug", "weight_lbf", "xcg_pmac", "xcg_bs_in", "ixx_slugft2", "iyy_slugft2", "izz_slugft2", "ixz_slugft2",
     "ycg_bl_in", "zcg_wl_in", "CD", "CY", "CL", "Cl", "Cm", "Cn", "ecef_x_ft", "ecef_y_ft", "ecef_z_ft")
 (O_MACH, O_QBAR, O_VT, O_VT_ARC, O_ALPHA, O_BETA, O_ALPHA_ARC, O_BETA_ARC, O_VT_DOT, O_ALPHA_DOT, O_BETA_DOT,
- O_GAMMA_H, O_GAMMA_V, O_H_DOT, O_VN, O_VE, O_VD, O_VEC, O_NX, O_NY, O_NZ, O_RHO, O_A, O_P, O_T, O_G, O_MASS,
- O_WEIGHT, O_XCG_PMAC, O_XCG_BS, O_IXX, O_IYY, O_IZZ, O_IXZ, O_YCG, O_ZCG, O_COEF, O_ECEF) = (
-    tuple(range(36)) + (36, 42))
+ O_GAMMA_H, O_GAMMA_V, O_H_DOT, O_VN, O_VE, O_VD, O_VEC, O_NX, O_NY, O_NZ, O_DENSITY, O_SOUND_SPEED, O_PRESSURE,
+ O_TEMPERATURE, O_G, O_MASS, O_WEIGHT, O_XCG_PMAC, O_XCG_BS, O_IXX, O_IYY, O_IZZ, O_IXZ, O_YCG, O_ZCG, O_COEF,
+ O_ECEF) = tuple(range(36)) + (36, 42)
 O_FORCES = len(BASE_OUTPUTS)          # fx_aero mx_aero fy_aero ... then the same for prop: 12
 O_ENGINES = O_FORCES + 12             # thrust_k, pla_k_filtered per engine
 
@@ -94,37 +151,43 @@ def pack_model(model) -> tuple:
     """``(KernelData, fdata, idata)`` of an AircraftModel: every component's data, the header at idata[0]."""
     from ..core.earth import WGS84_A_FT, WGS84_E2, WGS84_GM_FT3S2, WGS84_J2
     kd = KernelData()
-    header = kd.ints([0] * MH_SIZE)
-    earth = model.earth
-    kind = {"round": EARTH_ROUND, "flat": EARTH_FLAT, "wgs84": EARTH_WGS84}[earth.kind]
-    kd.set_int(header + MH_EARTH, kd.floats([kind, earth.omega_effective_rps, earth.radius_ft, earth.g0_fps2,
-                                             earth.gravity == "constant", earth.accelerometer_g == "sea_level",
-                                             WGS84_A_FT, WGS84_E2, WGS84_GM_FT3S2, WGS84_J2]))
-    kd.set_int(header + MH_MASS, model.mass_model.pack(kd))
-    kd.set_int(header + MH_AERO_KIND, model.vehicle.aero.kernel_kind)
-    kd.set_int(header + MH_AERO, model.vehicle.aero.pack(kd))
-    engines = model.engines
-    kd.set_int(header + MH_ENGINE_KIND, engines.kernel_kind if engines else ENGINES_NONE)
-    kd.set_int(header + MH_ENGINES, engines.pack(kd) if engines else 0)
-    kd.set_int(header + MH_N_SURFACES, model.n_surfaces)
-    kd.set_int(header + MH_N_ENGINE_INPUTS, model.n_inputs - model.n_surfaces)
-    kd.set_int(header + MH_N_ENGINE_STATES, model.n_states - S.N_RIGID)
-    kd.set_int(header + MH_N_ENGINES, engines.count if engines else 0)
-    kd.set_int(header + MH_PROPELLANT, kd.ints(list(model._propellant) or [0]))
-    kd.set_int(header + MH_N_PROPELLANT, len(model._propellant))
-    g = model.geometry
-    kd.set_int(header + MH_GEOMETRY, kd.floats([g.s_ft2, g.b_ft, g.cbar_ft]))
-    kd.set_int(header + MH_SENSORS, kd.floats(model.sensors_bs_bl_wl_in.reshape(-1).tolist() or [0.0]))
-    kd.set_int(header + MH_N_SENSORS, len(model.sensors_bs_bl_wl_in))
-    opts = model.options
-    kd.set_int(header + MH_RIGID, opts.rigid)
-    kd.set_int(header + MH_TLIMIT, opts.tlimit)
-    kd.set_int(header + MH_REPORT_FORM, opts.translational_form == "report")
-    kd.set_int(header + MH_N_OUTPUTS, len(output_names(model)))
+    header = kd.reserve(MODEL_HEADER)
+    earth, engines, opts, g = model.earth, model.engines, model.options, model.geometry
+    earth_floats = kd.float_record(
+        EARTH_RECORD, E_KIND={"round": EARTH_ROUND, "flat": EARTH_FLAT, "wgs84": EARTH_WGS84}[earth.kind],
+        E_OMEGA=earth.omega_effective_rps, E_RADIUS=earth.radius_ft, E_G0=earth.g0_fps2,
+        E_GRAVITY_CONSTANT=earth.gravity == "constant", E_ACCEL_SEA_LEVEL=earth.accelerometer_g == "sea_level",
+        E_A=WGS84_A_FT, E_E2=WGS84_E2, E_GM=WGS84_GM_FT3S2, E_J2=WGS84_J2)
+    mass, aero = model.mass_model.pack(kd), model.vehicle.aero.pack(kd)
+    engine_data = engines.pack(kd) if engines else 0
+    n_engines = engines.count if engines else 0
+    n_engine_states, n_engine_inputs = model.n_states - S.N_RIGID, model.n_inputs - model.n_surfaces
     # The engine inputs' limits, maximum then minimum (the thrust range outputs: the engines at them).
-    kd.set_int(header + MH_ENGINE_LIMITS, kd.floats(list(model.input_max[model.n_surfaces:])
-                                                    + list(model.input_min[model.n_surfaces:]) or [0.0]))
+    limits = kd.floats(list(model.input_max[model.n_surfaces:]) + list(model.input_min[model.n_surfaces:]) or [0.0])
+    sections = {"MH_W_THRUST": max(n_engines, 1), "MH_W_PLAF": max(n_engines, 1),
+                "MH_W_SURFACES": max(model.n_surfaces, 1), "MH_W_LIMITS": max(n_engines, 2),
+                "MH_W_SETTLED": max(n_engine_states, 1), "MH_W_SLOTS": 3 * max(kd.n_slots, 1),
+                "MH_W_STAGES": 5 * model.n_states}
+    offsets, at = {}, W_FIXED
+    for name, width in sections.items():
+        offsets[name], at = at, at + width
+    kd.fill(header, MODEL_HEADER, MH_EARTH=earth_floats, MH_MASS=mass, MH_AERO_KIND=model.vehicle.aero.kernel_kind,
+            MH_AERO=aero, MH_ENGINE_KIND=engines.kernel_kind if engines else ENGINES_NONE, MH_ENGINES=engine_data,
+            MH_N_SURFACES=model.n_surfaces, MH_N_ENGINE_INPUTS=n_engine_inputs, MH_N_ENGINE_STATES=n_engine_states,
+            MH_N_ENGINES=n_engines, MH_PROPELLANT=kd.ints(list(model._propellant) or [0]),
+            MH_N_PROPELLANT=len(model._propellant),
+            MH_GEOMETRY=kd.float_record(GEOMETRY_RECORD, G_S=g.s_ft2, G_B=g.b_ft, G_CBAR=g.cbar_ft),
+            MH_SENSORS=kd.floats(model.sensors_bs_bl_wl_in.reshape(-1).tolist() or [0.0]),
+            MH_N_SENSORS=len(model.sensors_bs_bl_wl_in), MH_RIGID=opts.rigid, MH_TLIMIT=opts.tlimit,
+            MH_REPORT_FORM=opts.translational_form == "report", MH_N_OUTPUTS=len(output_names(model)),
+            MH_DISPERSED=0, MH_ENGINE_LIMITS=limits, MH_N_STATES=model.n_states, MH_N_SLOTS=kd.n_slots,
+            MH_W_SIZE=at, **offsets)
     return (kd,) + kd.finish()
+
+
+def workspace(idata, n_aircraft: int) -> np.ndarray:
+    """The workspace rows (n_aircraft, MH_W_SIZE) the kernels take: every part's scratch, allocated once."""
+    return np.zeros((n_aircraft, int(idata[MH_W_SIZE])))
 
 
 @part("void(float64, float64, float64, float64[:, :])")
@@ -154,89 +217,106 @@ def _cross(a0, a1, a2, b0, b1, b2, out):
     out[2] = a0 * b1 - a1 * b0
 
 
-@part("int64(float64[:], float64[:], float64[:], float64[:], float64[:], int64[:], float64[:], boolean, "
-      "float64[:], float64[:], float64[:, :], int64[:], float64[:, :])")
+_ROW = "float64[::1]"      # a workspace row
+
+
+@part(f"int64(float64[:], float64[:], float64[:], float64[:], float64[:], int64[:], float64[:], boolean, "
+      f"float64[:], float64[:], float64[:, :], int64[:], float64[:, :], {_ROW})")
 def evaluate_aircraft(x, u, wind_ned, gust_body, fdata, idata, dispersion, want_outputs, xdot, out, m_total, counts,
-                      seen):
+                      seen, ws):
     """x_dot (``xdot``), the outputs (``out``, :func:`output_names` order) and [M] of eq. [RH 2.29] of one aircraft.
 
-    ``wind_ned`` steady wind (ft/s, local NED), ``gust_body`` turbulence (ft/s, body axes), ``dispersion``
-    this aircraft's row of variations (``D_*``, used as ``MH_DISPERSED`` says).  Returns a status.
+    The parts in the order they run, each writing its results into the workspace row ``ws`` (``W_*``) for
+    the ones after it, as the report's subsystems (section 8.2) feed each other.  ``wind_ned`` steady wind
+    (ft/s, local NED), ``gust_body`` turbulence (ft/s, body axes), ``dispersion`` this aircraft's row of
+    variations (``D_*``, used as ``MH_DISPERSED`` says).  Returns a status.
     """
-    dispersed = idata[MH_DISPERSED]
-    h, lat = x[S.H], x[S.LAT]
-    if not (H_MIN_FT <= h <= H_MAX_FT):
+    if not (H_MIN_FT <= x[S.H] <= H_MAX_FT):
         return STATUS_ALTITUDE
-    ef = idata[MH_EARTH]
-    earth_kind, omega, radius = int(fdata[ef + E_KIND]), fdata[ef + E_OMEGA], fdata[ef + E_RADIUS]
-    curved = earth_kind != EARTH_FLAT
-    a_wgs, e2_wgs = fdata[ef + E_A], fdata[ef + E_E2]
-    n_surf, n_eng_in, n_eng_st = idata[MH_N_SURFACES], idata[MH_N_ENGINE_INPUTS], idata[MH_N_ENGINE_STATES]
-    geo = idata[MH_GEOMETRY]
-    s_ft2, b_ft, cbar_ft = fdata[geo], fdata[geo + 1], fdata[geo + 2]
+    mass_part(x, fdata, idata, dispersion, ws)
+    air_data_part(x, wind_ned, gust_body, fdata, idata, ws)
+    kinematics_part(x, fdata, idata, xdot, ws)
+    propulsion_part(x, u, fdata, idata, dispersion, xdot, counts, seen, ws)
+    aerodynamics_part(x, u, fdata, idata, dispersion, counts, seen, ws)
+    accelerations_part(x, fdata, idata, xdot, m_total, ws)
+    if want_outputs:
+        outputs_part(x, fdata, idata, out, ws)
+        sensor_outputs_part(x, fdata, idata, out, ws)
+        thrust_range_part(x, fdata, idata, out, counts, seen, ws)
+    return STATUS_OK
 
-    # Mass properties (chapter 5; the rocket's eq. [RK 10] through the propellant states).
+
+@part(f"void(float64[:], float64[:], int64[:], float64[:], {_ROW})", inline=True)
+def mass_part(x, fdata, idata, dispersion, ws):
+    """Mass properties (chapter 5; the rocket's eq. [RK 10] through the propellant states), or this aircraft's
+    dispersed ones, into ``ws[W_MASS:]`` (``MS_*``) and the inertia tensor into ``ws[W_INERTIA:]``."""
     propellant = 0.0
     for i in range(idata[MH_N_PROPELLANT]):
         propellant += x[idata[idata[MH_PROPELLANT] + i]]
-    ms = np.empty(MS_SIZE)
+    ms = ws[W_MASS:W_MASS + MS_SIZE]
     mass_at(fdata, idata, idata[MH_MASS], propellant, ms)
-    if dispersed & DISPERSED_MASS:
+    if idata[MH_DISPERSED] & DISPERSED_MASS:
         for i in range(MS_SIZE):
             ms[i] = dispersion[D_MASS + i]
-    mass = ms[MS_MASS]
-    inertia = np.empty((3, 3))
-    for i in range(3):
-        for j in range(3):
-            inertia[i, j] = ms[MS_INERTIA + 3 * i + j]
-    rx, ry, rz = ms[MS_R_ARC], ms[MS_R_ARC + 1], ms[MS_R_ARC + 2]
+    for i in range(9):
+        ws[W_INERTIA + i] = ms[MS_INERTIA + i]
 
-    uu, vv, ww, p, q, r = x[S.U], x[S.V], x[S.W], x[S.P], x[S.Q], x[S.R]
-    phi, theta, psi = x[S.PHI], x[S.THETA], x[S.PSI]
-    tbv = np.empty((3, 3))
-    t_bv_into(phi, theta, psi, tbv)
-    atm = np.empty(7)
-    atmosphere_point(h, atm)
-    if earth_kind == EARTH_WGS84:
-        m_r, n_r = radii_of_curvature(lat, a_wgs, e2_wgs)
+
+@part(f"void(float64[:], float64[:], float64[:], float64[:], int64[:], {_ROW})", inline=True)
+def air_data_part(x, wind_ned, gust_body, fdata, idata, ws):
+    """[T_BV] [RH 2.2], the atmosphere, the Earth's radii and rate [RH 2.1], the air mass's velocity [RH 3.1]
+    (wind, the co-rotating atmosphere, turbulence; see model.py) and the air data at the CG and the ARC,
+    eqs. [RH 3.1-3.7]."""
+    h, lat = x[S.H], x[S.LAT]
+    ef = idata[MH_EARTH]
+    omega, radius = fdata[ef + E_OMEGA], fdata[ef + E_RADIUS]
+    tbv = ws[W_TBV:W_TBV + 9].reshape((3, 3))
+    t_bv_into(x[S.PHI], x[S.THETA], x[S.PSI], tbv)
+    atmosphere_point(h, ws[W_ATM:W_ATM + ATM_SIZE])
+    if int(fdata[ef + E_KIND]) == EARTH_WGS84:
+        m_r, n_r = radii_of_curvature(lat, fdata[ef + E_A], fdata[ef + E_E2])
     else:
         m_r, n_r = radius, radius
-
-    # Air mass velocity [RH 3.1]: wind, the co-rotating atmosphere, turbulence (see model.py).
+    ws[W_RADII], ws[W_RADII + 1] = m_r, n_r
     am_n, am_e, am_d = wind_ned[0], wind_ned[1], wind_ned[2]
     if omega != 0.0:
         am_e += omega * ((n_r + h) * np.cos(lat))
-    am_local = np.empty(3)
+    l0, l2 = np.cos(lat) * omega, -np.sin(lat) * omega      # the Earth's rate, NED (its east component is 0)
     for i in range(3):
-        am_local[i] = tbv[i, 0] * am_n + tbv[i, 1] * am_e + tbv[i, 2] * am_d
-    earth_body = np.zeros(3)                                                          # [RH 2.1]
-    if omega != 0.0:
-        l0, l2 = np.cos(lat) * omega, -np.sin(lat) * omega
-        for i in range(3):
-            earth_body[i] = tbv[i, 0] * l0 + tbv[i, 1] * 0.0 + tbv[i, 2] * l2
-    pa, qa, ra = p - earth_body[0], q - earth_body[1], r - earth_body[2]
-
-    # Air data at the CG and the ARC, eqs. [RH 3.1-3.7].
-    va = np.empty(3)
-    va[0], va[1], va[2] = uu - (am_local[0] + gust_body[0]), vv - (am_local[1] + gust_body[1]), \
-        ww - (am_local[2] + gust_body[2])
-    varc = np.empty(3)
-    _cross(pa, qa, ra, rx, ry, rz, varc)
+        ws[W_AIR_MASS + i] = tbv[i, 0] * am_n + tbv[i, 1] * am_e + tbv[i, 2] * am_d
+        ws[W_EARTH_RATE + i] = tbv[i, 0] * l0 + tbv[i, 2] * l2 if omega != 0.0 else 0.0
+        ws[W_AIR_RATES + i] = x[S.P + i] - ws[W_EARTH_RATE + i]
+        ws[W_VEL_AIR + i] = x[S.U + i] - (ws[W_AIR_MASS + i] + gust_body[i])
+    va, varc = ws[W_VEL_AIR:W_VEL_AIR + 3], ws[W_VEL_ARC:W_VEL_ARC + 3]
+    _cross(ws[W_AIR_RATES], ws[W_AIR_RATES + 1], ws[W_AIR_RATES + 2], ws[W_MASS + MS_R_ARC],
+           ws[W_MASS + MS_R_ARC + 1], ws[W_MASS + MS_R_ARC + 2], varc)
     for i in range(3):
         varc[i] = va[i] + varc[i]                                                     # [RH 3.2]
     vt_cg = np.sqrt(va[0] * va[0] + va[1] * va[1] + va[2] * va[2])
     vt_arc = np.sqrt(varc[0] * varc[0] + varc[1] * varc[1] + varc[2] * varc[2])        # [RH 3.5]
-    alpha_arc = np.arctan2(varc[2], varc[0])                                          # [RH 3.3]
-    beta_arc = np.arcsin(min(max(varc[1] / max(vt_arc, MIN_SPEED_FPS), -1.0), 1.0))   # [RH 3.4]
-    alpha_cg = np.arctan2(va[2], va[0])
-    beta_cg = np.arcsin(min(max(va[1] / max(vt_cg, MIN_SPEED_FPS), -1.0), 1.0))
-    mach = vt_arc / atm[3]                                                            # [RH 3.6]
-    qbar = 0.5 * atm[2] * vt_cg ** 2                                                  # [RH 3.7]
+    ws[W_VT_CG], ws[W_VT_ARC] = vt_cg, vt_arc
+    ws[W_ALPHA_ARC] = np.arctan2(varc[2], varc[0])                                    # [RH 3.3]
+    ws[W_BETA_ARC] = np.arcsin(min(max(varc[1] / max(vt_arc, MIN_SPEED_FPS), -1.0), 1.0))   # [RH 3.4]
+    ws[W_ALPHA_CG] = np.arctan2(va[2], va[0])
+    ws[W_BETA_CG] = np.arcsin(min(max(va[1] / max(vt_cg, MIN_SPEED_FPS), -1.0), 1.0))
+    ws[W_MACH] = vt_arc / ws[W_ATM + ATM_SOUND_SPEED]                                 # [RH 3.6]
+    ws[W_QBAR] = 0.5 * ws[W_ATM + ATM_DENSITY] * vt_cg ** 2                           # [RH 3.7]
 
-    # Kinematics [RH 2.30-2.35].
+
+@part(f"void(float64[:], float64[:], int64[:], float64[:], {_ROW})", inline=True)
+def kinematics_part(x, fdata, idata, xdot, ws):
+    """Position rates [RH 2.30-2.33] (into ``xdot``), the body rates relative to the local frame [RH 2.35] and
+    the air-relative acceleration's terms (model.py)."""
+    h, lat = x[S.H], x[S.LAT]
+    ef = idata[MH_EARTH]
+    omega, radius = fdata[ef + E_OMEGA], fdata[ef + E_RADIUS]
+    m_r, n_r = ws[W_RADII], ws[W_RADII + 1]
+    tbv = ws[W_TBV:W_TBV + 9].reshape((3, 3))
+    uu, vv, ww = x[S.U], x[S.V], x[S.W]
     vn = tbv[0, 0] * uu + tbv[1, 0] * vv + tbv[2, 0] * ww                             # [RH 2.30]
     ve = tbv[0, 1] * uu + tbv[1, 1] * vv + tbv[2, 1] * ww
     vd = tbv[0, 2] * uu + tbv[1, 2] * vv + tbv[2, 2] * ww
+    curved = int(fdata[ef + E_KIND]) != EARTH_FLAT
     if curved:
         vec = ve - omega * (n_r + h) * np.cos(lat)                                    # [RH 2.32]
         lon_dot, lat_dot = vec / ((n_r + h) * _guarded_cos(lat)), vn / (m_r + h)      # [RH 2.31-2.33]
@@ -244,196 +324,257 @@ def evaluate_aircraft(x, u, wind_ned, gust_body, fdata, idata, dispersion, want_
         vec = ve
         lon_dot, lat_dot = ve / radius, vn / radius
     h_dot = -vd
-    rel = np.empty(3)                                                                 # [RH 2.35]
+    ws[W_V_NED], ws[W_V_NED + 1], ws[W_V_NED + 2], ws[W_V_EAST_REL] = vn, ve, vd, vec
+    ws[W_POSITION_RATES], ws[W_POSITION_RATES + 1], ws[W_POSITION_RATES + 2] = lon_dot, lat_dot, h_dot
+    xdot[S.LON], xdot[S.LAT], xdot[S.H] = lon_dot, lat_dot, h_dot
+    rel = ws[W_RATES_LOCAL:W_RATES_LOCAL + 3]                                         # [RH 2.35]
     if curved:
         wt = omega + lon_dot
         l0, l1, l2 = wt * np.cos(lat), -lat_dot, -wt * np.sin(lat)
         for i in range(3):
             rel[i] = x[S.P + i] - (tbv[i, 0] * l0 + tbv[i, 1] * l1 + tbv[i, 2] * l2)
     else:
-        rel[0], rel[1], rel[2] = p, q, r
-    correction = np.empty(6)     # the air-relative acceleration's terms (model.py)
-    _cross(rel[0], rel[1], rel[2], am_local[0], am_local[1], am_local[2], correction[:3])
+        rel[0], rel[1], rel[2] = x[S.P], x[S.Q], x[S.R]
+    correction = ws[W_CORRECTION:W_CORRECTION + 6]
+    _cross(rel[0], rel[1], rel[2], ws[W_AIR_MASS], ws[W_AIR_MASS + 1], ws[W_AIR_MASS + 2], correction[:3])
     if omega != 0.0:
         east_dot = omega * (h_dot * np.cos(lat) - (m_r + h) * np.sin(lat) * lat_dot)
         for i in range(3):
             correction[i] = correction[i] - tbv[i, 1] * east_dot
-    _cross(p, q, r, earth_body[0], earth_body[1], earth_body[2], correction[3:])
+    _cross(x[S.P], x[S.Q], x[S.R], ws[W_EARTH_RATE], ws[W_EARTH_RATE + 1], ws[W_EARTH_RATE + 2], correction[3:])
 
-    # Propulsion (chapter 4) about the ARC, then at the CG like [RH 3.12].
-    f_applied = np.zeros(6)
-    f_prop = np.zeros(6)
-    n_engines = idata[MH_N_ENGINES]
-    thrust, plaf = np.zeros(max(n_engines, 1)), np.zeros(max(n_engines, 1))
-    thrust_total = 0.0
-    if idata[MH_ENGINE_KIND] != ENGINES_NONE:
-        f_arc = np.empty(6)
-        engines_evaluate(idata[MH_ENGINE_KIND], fdata, idata, idata[MH_ENGINES], x[S.N_RIGID:S.N_RIGID + n_eng_st],
-                         u[n_surf:n_surf + n_eng_in], h, mach, idata[MH_TLIMIT] != 0, thrust[:n_engines], f_arc,
-                         xdot[S.N_RIGID:S.N_RIGID + n_eng_st], plaf[:n_engines], counts, seen)
-        if dispersed & DISPERSED_THRUST:      # the forces are linear in each engine's thrust
-            for k in range(n_engines):
-                thrust[k] *= dispersion[D_THRUST]
-            for i in range(6):
-                f_arc[i] *= dispersion[D_THRUST]
-        m_r_f = np.empty(3)
-        _cross(rx, ry, rz, f_arc[0], f_arc[1], f_arc[2], m_r_f)
-        for i in range(3):
-            f_prop[i] = f_arc[i]
-            f_prop[3 + i] = f_arc[3 + i] + m_r_f[i]
+
+@part(f"void(float64[:], float64[:], float64[:], int64[:], float64[:], float64[:], int64[:], float64[:, :], {_ROW})",
+      inline=True)
+def propulsion_part(x, u, fdata, idata, dispersion, xdot, counts, seen, ws):
+    """The engines (chapter 4): thrust and filtered PLA per engine (``ws[MH_W_THRUST:]``, ``ws[MH_W_PLAF:]``),
+    the engine states' rates (into ``xdot``), the force about the ARC and at the CG like [RH 3.12]."""
+    n_engines, n_states = idata[MH_N_ENGINES], idata[MH_N_ENGINE_STATES]
+    n_surf, n_inputs = idata[MH_N_SURFACES], idata[MH_N_ENGINE_INPUTS]
+    thrust = ws[idata[MH_W_THRUST]:idata[MH_W_THRUST] + n_engines]
+    f_prop, f_arc = ws[W_F_PROP:W_F_PROP + 6], ws[W_F_ARC:W_F_ARC + 6]
+    ws[W_THRUST_TOTAL] = 0.0
+    if idata[MH_ENGINE_KIND] == ENGINES_NONE:
+        f_prop[:] = 0.0
+        return
+    engines_evaluate(idata[MH_ENGINE_KIND], fdata, idata, idata[MH_ENGINES], x[S.N_RIGID:S.N_RIGID + n_states],
+                     u[n_surf:n_surf + n_inputs], x[S.H], ws[W_MACH], idata[MH_TLIMIT] != 0, thrust, f_arc,
+                     xdot[S.N_RIGID:S.N_RIGID + n_states], ws[idata[MH_W_PLAF]:idata[MH_W_PLAF] + n_engines],
+                     counts, seen)
+    if idata[MH_DISPERSED] & DISPERSED_THRUST:      # the forces are linear in each engine's thrust
         for k in range(n_engines):
-            thrust_total += thrust[k]
+            thrust[k] *= dispersion[D_THRUST]
+        for i in range(6):
+            f_arc[i] *= dispersion[D_THRUST]
+    r = W_MASS + MS_R_ARC
+    _cross(ws[r], ws[r + 1], ws[r + 2], f_arc[0], f_arc[1], f_arc[2], f_prop[3:])
+    for i in range(3):
+        f_prop[i] = f_arc[i]
+        f_prop[3 + i] = f_arc[3 + i] + f_prop[3 + i]
+    total = 0.0
+    for k in range(n_engines):
+        total += thrust[k]
+    ws[W_THRUST_TOTAL] = total
 
-    # Aerodynamics [RH 3.8-3.13] and the apparent mass [RH 3.31].
-    ain = np.empty(N_AERO_INPUTS)
-    ain[0], ain[1], ain[2], ain[3], ain[4], ain[5] = mach, alpha_arc, beta_arc, vt_arc, qbar, h
-    ain[6], ain[7], ain[8], ain[9], ain[10] = pa, qa, ra, ms[MS_WEIGHT], thrust_total
-    coef = np.empty(N_COEFFICIENTS)
-    surfaces = np.zeros(max(n_surf, 1))
+
+@part(f"void(float64[:], float64[:], float64[:], int64[:], float64[:], int64[:], float64[:, :], {_ROW})",
+      inline=True)
+def aerodynamics_part(x, u, fdata, idata, dispersion, counts, seen, ws):
+    """The model's coefficients (table 3.3's inputs ``AI_*``), the steady force at the CG [RH 3.8-3.13] and
+    the apparent mass [M]_A [RH 3.31]."""
+    ain = ws[W_AERO_IN:W_AERO_IN + N_AERO_INPUTS]
+    ain[AI_MACH], ain[AI_ALPHA], ain[AI_BETA] = ws[W_MACH], ws[W_ALPHA_ARC], ws[W_BETA_ARC]
+    ain[AI_VT], ain[AI_QBAR], ain[AI_H] = ws[W_VT_ARC], ws[W_QBAR], x[S.H]
+    ain[AI_P], ain[AI_Q], ain[AI_R] = ws[W_AIR_RATES], ws[W_AIR_RATES + 1], ws[W_AIR_RATES + 2]
+    ain[AI_WEIGHT], ain[AI_THRUST] = ws[W_MASS + MS_WEIGHT], ws[W_THRUST_TOTAL]
+    n_surf = idata[MH_N_SURFACES]
+    surfaces = ws[idata[MH_W_SURFACES]:idata[MH_W_SURFACES] + max(n_surf, 1)]
     for i in range(n_surf):
         surfaces[i] = u[i]
+    coef = ws[W_COEF:W_COEF + N_COEFFICIENTS]
     aero_coefficients(idata[MH_AERO_KIND], fdata, idata, idata[MH_AERO], ain, surfaces, idata[MH_RIGID] != 0, coef,
                       counts, seen)
-    if dispersed & DISPERSED_AERO:
+    if idata[MH_DISPERSED] & DISPERSED_AERO:
         for i in range(6):
             coef[i] *= dispersion[D_AERO + i]
-    f_aero = np.empty(6)
-    m_apparent = np.empty((6, 6))
-    r_arc = np.empty(3)
-    r_arc[0], r_arc[1], r_arc[2] = rx, ry, rz
-    aero_forces_one(coef, varc, vt_arc, alpha_arc, qbar, r_arc, s_ft2, b_ft, cbar_ft, f_aero, m_apparent)
-
-    # Gravity [RH 2.5-2.6] (J2 on WGS-84), inertial forces [RH 2.26] and [RH 2.29].
-    if earth_kind == EARTH_WGS84:
-        g_n, g_d = j2_gravity_ned(lat, h, a_wgs, e2_wgs, fdata[ef + E_GM], fdata[ef + E_J2])
+    geo = idata[MH_GEOMETRY]
+    aero_forces_one(coef, ws[W_VEL_ARC:W_VEL_ARC + 3], ws[W_VT_ARC], ws[W_ALPHA_ARC], ws[W_QBAR],
+                    ws[W_MASS + MS_R_ARC:W_MASS + MS_R_ARC + 3], fdata[geo + G_S], fdata[geo + G_B],
+                    fdata[geo + G_CBAR], ws[W_F_AERO:W_F_AERO + 6], ws[W_M_APPARENT:W_M_APPARENT + 36].reshape((6, 6)))
+@part(f"void(float64[:], float64[:], int64[:], float64[:], float64[:, :], {_ROW})", inline=True)
+def accelerations_part(x, fdata, idata, xdot, m_total, ws):
+    """Gravity [RH 2.5-2.6] (J2 on WGS-84), the forces at the CG, {V_dot} and [M] from [RH 2.13], [RH 2.26] and
+    [RH 2.29] (into ``xdot``, ``m_total``), and the Euler angle rates [RH 2.34-2.36]."""
+    h, lat, phi, theta = x[S.H], x[S.LAT], x[S.PHI], x[S.THETA]
+    ef = idata[MH_EARTH]
+    if int(fdata[ef + E_KIND]) == EARTH_WGS84:
+        g_n, g_d = j2_gravity_ned(lat, h, fdata[ef + E_A], fdata[ef + E_E2], fdata[ef + E_GM], fdata[ef + E_J2])
         g = np.hypot(g_n, g_d)
     else:
-        g0 = fdata[ef + E_G0]
+        g0, radius = fdata[ef + E_G0], fdata[ef + E_RADIUS]
         g = g0 if fdata[ef + E_GRAVITY_CONSTANT] != 0.0 else g0 * (radius / (radius + h)) ** 2
         g_n, g_d = 0.0, g
+    ws[W_GRAVITY], ws[W_GRAVITY + 1], ws[W_GRAVITY + 2] = g_n, g_d, g
+    mass = ws[W_MASS + MS_MASS]
     w_d = mass * g_d
     ct = np.cos(theta)
-    grav = np.empty(3)
+    grav = ws[W_VEC:W_VEC + 3]
     grav[0], grav[1], grav[2] = -w_d * np.sin(theta), w_d * ct * np.sin(phi), w_d * ct * np.cos(phi)
+    f_applied = ws[W_F_APPLIED:W_F_APPLIED + 6]
     for i in range(3):
-        f_applied[i] = f_prop[i] + f_aero[i] + (grav[i] + (mass * g_n) * tbv[i, 0])
-        f_applied[3 + i] = f_prop[3 + i] + f_aero[3 + i]
-    m_inertial = np.zeros((6, 6))                                                     # [RH 2.13]
+        f_applied[i] = ws[W_F_PROP + i] + ws[W_F_AERO + i] + (grav[i] + (mass * g_n) * ws[W_TBV + 3 * i])
+        f_applied[3 + i] = ws[W_F_PROP + 3 + i] + ws[W_F_AERO + 3 + i]
+    inertia = ws[W_INERTIA:W_INERTIA + 9].reshape((3, 3))
+    m_inertial = ws[W_M_INERTIAL:W_M_INERTIAL + 36].reshape((6, 6))                 # [RH 2.13]
+    m_inertial[:, :] = 0.0
     for i in range(3):
         m_inertial[i, i] = mass
         for j in range(3):
             m_inertial[3 + i, 3 + j] = inertia[i, j]
-    report_earth = np.zeros(3)
-    if idata[MH_REPORT_FORM] != 0 and omega != 0.0:
-        for i in range(3):
-            report_earth[i] = earth_body[i]
-    vdot = np.empty(6)
-    accelerations_one(x[S.U:S.W + 1], x[S.P:S.R + 1], mass, inertia, f_applied, m_inertial, m_apparent, correction,
+    report_earth = ws[W_REPORT_EARTH:W_REPORT_EARTH + 3]
+    report = idata[MH_REPORT_FORM] != 0 and fdata[ef + E_OMEGA] != 0.0
+    for i in range(3):
+        report_earth[i] = ws[W_EARTH_RATE + i] if report else 0.0
+    vdot = ws[W_VDOT:W_VDOT + 6]
+    accelerations_one(x[S.U:S.W + 1], x[S.P:S.R + 1], mass, inertia, f_applied, m_inertial,
+                      ws[W_M_APPARENT:W_M_APPARENT + 36].reshape((6, 6)), ws[W_CORRECTION:W_CORRECTION + 6],
                       report_earth, vdot, m_total)
     for i in range(6):
         xdot[i] = vdot[i]
-    xdot[S.LON], xdot[S.LAT], xdot[S.H] = lon_dot, lat_dot, h_dot
+    rel = ws[W_RATES_LOCAL:W_RATES_LOCAL + 3]
     sf, cf = np.sin(phi), np.cos(phi)                                                 # [RH 2.34-2.36]
     ctg, st = _guarded_cos(theta), np.sin(theta)
     xdot[S.PHI] = rel[0] + (rel[1] * sf * st + rel[2] * cf * st) / ctg
     xdot[S.THETA] = rel[1] * cf - rel[2] * sf
     xdot[S.PSI] = (rel[1] * sf + rel[2] * cf) / ctg
-    if not want_outputs:
-        return STATUS_OK
 
-    # Outputs.
+
+@part(f"void(float64[:], float64[:], int64[:], float64[:], {_ROW})", inline=True)
+def outputs_part(x, fdata, idata, out, ws):
+    """The outputs every vehicle has (``BASE_OUTPUTS``), the forces and each engine's thrust and filtered PLA:
+    air data, their rates [RH 2.19], [RH 2.21], flight path [RH 2.37-2.38], load factors at the CG [RH 6.1]."""
+    h, lat = x[S.H], x[S.LAT]
+    ef = idata[MH_EARTH]
+    va, vdot, cor = ws[W_VEL_AIR:W_VEL_AIR + 3], ws[W_VDOT:W_VDOT + 6], ws[W_CORRECTION:W_CORRECTION + 6]
+    vt_cg = ws[W_VT_CG]
     vt = max(vt_cg, MIN_SPEED_FPS)
     uw = max(np.hypot(va[0], va[2]), MIN_SPEED_FPS)
-    vad0, vad1, vad2 = vdot[0] + correction[0], vdot[1] + correction[1], vdot[2] + correction[2]
+    vad0, vad1, vad2 = vdot[0] + cor[0], vdot[1] + cor[1], vdot[2] + cor[2]
     vt_dot = (va[0] * vad0 + va[1] * vad1 + va[2] * vad2) / vt
-    out[O_MACH], out[O_QBAR], out[O_VT], out[O_VT_ARC] = mach, qbar, vt_cg, vt_arc
-    out[O_ALPHA], out[O_BETA], out[O_ALPHA_ARC], out[O_BETA_ARC] = alpha_cg, beta_cg, alpha_arc, beta_arc
+    out[O_MACH], out[O_QBAR], out[O_VT], out[O_VT_ARC] = ws[W_MACH], ws[W_QBAR], vt_cg, ws[W_VT_ARC]
+    out[O_ALPHA], out[O_BETA] = ws[W_ALPHA_CG], ws[W_BETA_CG]
+    out[O_ALPHA_ARC], out[O_BETA_ARC] = ws[W_ALPHA_ARC], ws[W_BETA_ARC]
     out[O_VT_DOT] = vt_dot
     out[O_ALPHA_DOT] = (va[0] * vad2 - va[2] * vad0) / uw ** 2                        # [RH 2.19]
     out[O_BETA_DOT] = (vt * vad1 - va[1] * vt_dot) / (vt * uw)                        # [RH 2.21]
+    vn, ve, vd, vec = ws[W_V_NED], ws[W_V_NED + 1], ws[W_V_NED + 2], ws[W_V_EAST_REL]
     out[O_GAMMA_H] = np.arctan2(vec, vn)                                              # [RH 2.37-2.38]
     out[O_GAMMA_V] = np.arctan2(-vd, np.hypot(vec, vn))
-    out[O_H_DOT], out[O_VN], out[O_VE], out[O_VD], out[O_VEC] = h_dot, vn, ve, vd, vec
+    out[O_H_DOT], out[O_VN], out[O_VE], out[O_VD], out[O_VEC] = ws[W_POSITION_RATES + 2], vn, ve, vd, vec
+    g_n, g_d, g = ws[W_GRAVITY], ws[W_GRAVITY + 1], ws[W_GRAVITY + 2]
     g_ref = fdata[ef + E_G0] if fdata[ef + E_ACCEL_SEA_LEVEL] != 0.0 else g
-    spec = np.empty(3)                                                                # [RH 6.1]
-    _cross(p, q, r, uu, vv, ww, spec)
+    spec = ws[W_VEC:W_VEC + 3]                                                        # [RH 6.1]
+    _cross(x[S.P], x[S.Q], x[S.R], x[S.U], x[S.V], x[S.W], spec)
     for i in range(3):
-        g_body = tbv[i, 0] * g_n + tbv[i, 1] * 0.0 + tbv[i, 2] * g_d
+        g_body = ws[W_TBV + 3 * i] * g_n + ws[W_TBV + 3 * i + 2] * g_d
         spec[i] = vdot[i] + spec[i] - g_body
-    n_cg = np.empty(3)
+    n_cg = ws[W_N_CG:W_N_CG + 3]
     n_cg[0], n_cg[1], n_cg[2] = spec[0] / g_ref, spec[1] / g_ref, -spec[2] / g_ref
     out[O_NX], out[O_NY], out[O_NZ] = n_cg[0], n_cg[1], n_cg[2]
-    out[O_RHO], out[O_A], out[O_P], out[O_T], out[O_G] = atm[2], atm[3], atm[1], atm[0], g
-    out[O_MASS], out[O_WEIGHT], out[O_XCG_PMAC], out[O_XCG_BS] = mass, ms[MS_WEIGHT], ms[MS_XCG_PMAC], ms[MS_CG]
-    out[O_IXX], out[O_IYY], out[O_IZZ], out[O_IXZ] = inertia[0, 0], inertia[1, 1], inertia[2, 2], -inertia[0, 2]
-    out[O_YCG], out[O_ZCG] = ms[MS_CG + 1], ms[MS_CG + 2]
+    atm, ms = W_ATM, W_MASS
+    out[O_DENSITY], out[O_SOUND_SPEED] = ws[atm + ATM_DENSITY], ws[atm + ATM_SOUND_SPEED]
+    out[O_PRESSURE], out[O_TEMPERATURE], out[O_G] = ws[atm + ATM_PRESSURE], ws[atm + ATM_TEMPERATURE], g
+    out[O_MASS], out[O_WEIGHT] = ws[ms + MS_MASS], ws[ms + MS_WEIGHT]
+    out[O_XCG_PMAC], out[O_XCG_BS] = ws[ms + MS_XCG_PMAC], ws[ms + MS_CG]
+    out[O_IXX], out[O_IYY], out[O_IZZ] = ws[W_INERTIA], ws[W_INERTIA + 4], ws[W_INERTIA + 8]
+    out[O_IXZ] = -ws[W_INERTIA + 2]
+    out[O_YCG], out[O_ZCG] = ws[ms + MS_CG + 1], ws[ms + MS_CG + 2]
     for i in range(6):
-        out[O_COEF + i] = coef[i]
-    if curved:
-        e2 = e2_wgs if earth_kind == EARTH_WGS84 else 0.0
+        out[O_COEF + i] = ws[W_COEF + i]
+    kind = int(fdata[ef + E_KIND])
+    if kind != EARTH_FLAT:
+        e2 = fdata[ef + E_E2] if kind == EARTH_WGS84 else 0.0
+        n_r = ws[W_RADII + 1]
         c = (n_r + h) * np.cos(lat)
         out[O_ECEF], out[O_ECEF + 1] = c * np.cos(x[S.LON]), c * np.sin(x[S.LON])
         out[O_ECEF + 2] = (n_r * (1.0 - e2) + h) * np.sin(lat)
     else:
         out[O_ECEF] = out[O_ECEF + 1] = out[O_ECEF + 2] = np.nan
     for i in range(3):
-        out[O_FORCES + 2 * i], out[O_FORCES + 2 * i + 1] = f_aero[i], f_aero[3 + i]
-        out[O_FORCES + 6 + 2 * i], out[O_FORCES + 7 + 2 * i] = f_prop[i], f_prop[3 + i]
-    for k in range(n_engines):
-        out[O_ENGINES + 2 * k], out[O_ENGINES + 2 * k + 1] = thrust[k], plaf[k]
-    # Sensors [RH 6.2-6.3]: offsets from the CG of this evaluation (it moves as a rocket burns).
-    so = idata[MH_SENSORS]
-    base = O_ENGINES + 2 * n_engines
-    wd = vdot[3:]
-    off, lever, tmp = np.empty(3), np.empty(3), np.empty(3)
+        out[O_FORCES + 2 * i], out[O_FORCES + 2 * i + 1] = ws[W_F_AERO + i], ws[W_F_AERO + 3 + i]
+        out[O_FORCES + 6 + 2 * i], out[O_FORCES + 7 + 2 * i] = ws[W_F_PROP + i], ws[W_F_PROP + 3 + i]
+    thrust, plaf = idata[MH_W_THRUST], idata[MH_W_PLAF]
+    for k in range(idata[MH_N_ENGINES]):
+        out[O_ENGINES + 2 * k], out[O_ENGINES + 2 * k + 1] = ws[thrust + k], ws[plaf + k]
+
+
+@part(f"void(float64[:], float64[:], int64[:], float64[:], {_ROW})", inline=True)
+def sensor_outputs_part(x, fdata, idata, out, ws):
+    """Each sensor's load factors [RH 6.2-6.3], at its offset from the CG of this evaluation (it moves as a
+    rocket burns), after the engines' outputs."""
+    so, base = idata[MH_SENSORS], O_ENGINES + 2 * idata[MH_N_ENGINES]
+    p, q, r = x[S.P], x[S.Q], x[S.R]
+    wd0, wd1, wd2 = ws[W_VDOT + 3], ws[W_VDOT + 4], ws[W_VDOT + 5]
+    cg, g_ref = W_MASS + MS_CG, fdata[idata[MH_EARTH] + E_G0]
+    if fdata[idata[MH_EARTH] + E_ACCEL_SEA_LEVEL] == 0.0:
+        g_ref = ws[W_GRAVITY + 2]
+    off, lever, tmp = ws[W_VEC:W_VEC + 3], ws[W_VEC + 3:W_VEC + 6], ws[W_VEC + 6:W_VEC + 9]
     for k in range(idata[MH_N_SENSORS]):
-        off[0] = -(fdata[so + 3 * k] - ms[MS_CG]) / 12.0
-        off[1] = (fdata[so + 3 * k + 1] - ms[MS_CG + 1]) / 12.0
-        off[2] = -(fdata[so + 3 * k + 2] - ms[MS_CG + 2]) / 12.0
+        off[0] = -(fdata[so + 3 * k] - ws[cg]) / 12.0
+        off[1] = (fdata[so + 3 * k + 1] - ws[cg + 1]) / 12.0
+        off[2] = -(fdata[so + 3 * k + 2] - ws[cg + 2]) / 12.0
         _cross(p, q, r, off[0], off[1], off[2], tmp)
         _cross(p, q, r, tmp[0], tmp[1], tmp[2], lever)
-        _cross(wd[0], wd[1], wd[2], off[0], off[1], off[2], tmp)
+        _cross(wd0, wd1, wd2, off[0], off[1], off[2], tmp)
         for i in range(3):
             lever[i] = tmp[i] + lever[i]
-        out[base + 3 * k] = n_cg[0] + lever[0] / g_ref
-        out[base + 3 * k + 1] = n_cg[1] + lever[1] / g_ref
-        out[base + 3 * k + 2] = n_cg[2] - lever[2] / g_ref - 1.0
-    if n_engines:
-        _thrust_range(x[S.N_RIGID:S.N_RIGID + n_eng_st], h, mach, fdata, idata, out[base + 3 * idata[MH_N_SENSORS]:],
-                      np.zeros_like(counts), np.zeros_like(seen))
-    return STATUS_OK
+        out[base + 3 * k] = ws[W_N_CG] + lever[0] / g_ref
+        out[base + 3 * k + 1] = ws[W_N_CG + 1] + lever[1] / g_ref
+        out[base + 3 * k + 2] = ws[W_N_CG + 2] - lever[2] / g_ref - 1.0
 
 
-@part("void(float64[:], float64, float64, float64[:], int64[:], float64[:], int64[:], float64[:, :])")
-def _thrust_range(states, h, mach, fdata, idata, out, kd_counts, kd_seen):
-    """Each engine's (thrust_max, thrust_min) (lbf) into ``out`` (2 per engine): what it would settle at with
-    its inputs at their maximum / minimum, the propellant on board kept (the engine sets' ``thrust_range_lbf``):
-    the HSCT's TLIMIT tables (section 4.4), a throttle's limits times its gain, a rocket's eq. [RK 4] at its
-    command limits while it burns.  Lookups here are not the model's: their excursions go to the scratch
-    ``kd_counts``/``kd_seen``, not counted."""
-    kind, o, n_engines = idata[MH_ENGINE_KIND], idata[MH_ENGINES], idata[MH_N_ENGINES]
-    n_in, lim = idata[MH_N_ENGINE_INPUTS], idata[MH_ENGINE_LIMITS]
-    thrust = np.zeros(max(n_engines, 2))
-    if kind == ENGINES_REFH:
-        refh_thrust_limits(fdata, idata, o, h, mach, idata[MH_TLIMIT] != 0, thrust, kd_counts, kd_seen)
-        for k in range(n_engines):
-            out[2 * k], out[2 * k + 1] = thrust[0], thrust[1]
+@part(f"void(float64[:], float64[:], int64[:], float64[:], int64[:], float64[:, :], {_ROW})", inline=True)
+def thrust_range_part(x, fdata, idata, out, counts, seen, ws):
+    """Each engine's (thrust_max, thrust_min) (lbf), 2 per engine after the sensors' outputs: what it would
+    settle at with its inputs at their maximum / minimum, the propellant on board kept (the engine sets'
+    ``thrust_range_lbf``): the HSCT's TLIMIT tables (section 4.4), a throttle's limits times its gain, a
+    rocket's eq. [RK 4] at its command limits while it burns.  Lookups here are not the model's: the
+    excursion counts are put back as they were."""
+    n_engines = idata[MH_N_ENGINES]
+    if n_engines == 0:
         return
-    for j in range(2):
-        settled = states.copy()
-        if kind == ENGINES_THROTTLE:
-            for k in range(n_engines):
-                settled[k] = fdata[lim + j * n_in + k]
-        elif kind == ENGINES_ROCKET:
-            settled[0] = fdata[lim + j * n_in]
-        engines_thrust(kind, fdata, idata, o, settled, h, mach, idata[MH_TLIMIT] != 0, thrust, kd_counts, kd_seen)
+    kind, o, n_in, lim = idata[MH_ENGINE_KIND], idata[MH_ENGINES], idata[MH_N_ENGINE_INPUTS], idata[MH_ENGINE_LIMITS]
+    h, mach, tlimit = x[S.H], ws[W_MACH], idata[MH_TLIMIT] != 0
+    dst = O_ENGINES + 2 * n_engines + 3 * idata[MH_N_SENSORS]
+    n_slots, saved = counts.size, idata[MH_W_SLOTS]
+    for s in range(n_slots):
+        ws[saved + 3 * s], ws[saved + 3 * s + 1], ws[saved + 3 * s + 2] = counts[s], seen[s, 0], seen[s, 1]
+    thrust = ws[idata[MH_W_LIMITS]:idata[MH_W_LIMITS] + max(n_engines, 2)]
+    if kind == ENGINES_REFH:
+        refh_thrust_limits(fdata, idata, o, h, mach, tlimit, thrust, counts, seen)
         for k in range(n_engines):
-            out[2 * k + j] = thrust[k]
+            out[dst + 2 * k], out[dst + 2 * k + 1] = thrust[0], thrust[1]
+    else:
+        n_states = idata[MH_N_ENGINE_STATES]
+        settled = ws[idata[MH_W_SETTLED]:idata[MH_W_SETTLED] + n_states]
+        for j in range(2):
+            for i in range(n_states):
+                settled[i] = x[S.N_RIGID + i]
+            if kind == ENGINES_THROTTLE:
+                for k in range(n_engines):
+                    settled[k] = fdata[lim + j * n_in + k]
+            elif kind == ENGINES_ROCKET:
+                settled[0] = fdata[lim + j * n_in]
+            engines_thrust(kind, fdata, idata, o, settled, h, mach, tlimit, thrust, counts, seen)
+            for k in range(n_engines):
+                out[dst + 2 * k + j] = thrust[k]
+    for s in range(n_slots):
+        counts[s], seen[s, 0], seen[s, 1] = int(ws[saved + 3 * s]), ws[saved + 3 * s + 1], ws[saved + 3 * s + 2]
 
 
 def _evaluate_rows(x, u, wind_ned, gust_body, fdata, idata, dispersion, want_outputs, xdot, out, m_total, counts, seen,
-                   status):
-    """:func:`evaluate_aircraft` for each row of ``x``/``u``/``wind_ned``/``gust_body``.
+                   status, ws):
+    """:func:`evaluate_aircraft` for each row of ``x``/``u``/``wind_ned``/``gust_body`` (``ws``: :func:`workspace`).
 
     Returns how many table lookups fell outside their grids (``counts`` says which), or -1 if the model
     refused an aircraft's state (``status`` says which).
@@ -442,7 +583,7 @@ def _evaluate_rows(x, u, wind_ned, gust_body, fdata, idata, dispersion, want_out
     for k in numba.prange(x.shape[0]):
         status[k] = evaluate_aircraft(x[k], u[k], wind_ned[k], gust_body[k], fdata, idata,
                                       dispersion[k % dispersion.shape[0]], want_outputs, xdot[k], out[k], m_total[k],
-                                      counts[k], seen[k])
+                                      counts[k], seen[k], ws[k])
         outside += counts[k].sum()
         refused += status[k] != 0
     return -1 if refused else outside
@@ -451,4 +592,5 @@ def _evaluate_rows(x, u, wind_ned, gust_body, fdata, idata, dispersion, want_out
 #: One thread (few aircraft cost less than starting the threads) and all cores (large batches).
 evaluate_serial, evaluate_batch = serial_and_parallel(
     "int64(float64[:, :], float64[:, :], float64[:, :], float64[:, :], float64[:], int64[:], float64[:, :], boolean, "
-    "float64[:, :], float64[:, :], float64[:, :, :], int64[:, :], float64[:, :, :], int64[:])", _evaluate_rows, "evaluate")
+    "float64[:, :], float64[:, :], float64[:, :, :], int64[:, :], float64[:, :, :], int64[:], float64[:, ::1])",
+    _evaluate_rows, "evaluate")
