@@ -8,6 +8,9 @@ aircraft and for batches of aircraft stepped together (Monte Carlo), and report
 aircraft-steps per second.  The peer is bench/jsbsim_peer.py (see its
 docstring for its configuration).
 
+Then the per-step Python path: ``SimEngine.evaluation()`` + ``step()`` per step, in us, against JSBSim's
+``fdm.run()`` (its steps per second inverted), the cost a Python loop or the dynamics node pays per step.
+
     python bench/bench_core.py [--seconds 20] [--rate 40]
 """
 from __future__ import annotations
@@ -57,6 +60,25 @@ def hsct_steps_per_second(n_aircraft: int, sim_seconds: float, rate_hz: float, r
             "aircraft_steps_per_s_median": n_aircraft * steps / statistics.median(walls)}
 
 
+def per_step_microseconds(steps: int, repeats: int = 3) -> float:
+    """The per-step Python path, best of ``repeats``: ``SimEngine.evaluation()`` then ``step()``, what the
+    dynamics node and any Python-side loop call once per step (the check case, Euler at its rate)."""
+    from hsct_sim.sim.stepper import SimEngine
+    engine = SimEngine(load_scenario("yaw_doublet"))
+    best = float("inf")
+    for _ in range(repeats):
+        engine.reset(engine.initial_x, engine.initial_u)
+        engine.evaluation()
+        engine.step()                       # the first call of a process is not a step's cost
+        t0 = time.perf_counter()
+        for _ in range(steps):
+            engine.evaluation()
+            engine.step()
+        best = min(best, (time.perf_counter() - t0) / steps)
+    assert np.all(np.isfinite(engine.x)), "per-step benchmark run went non-finite"
+    return best * 1e6
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seconds", type=float, default=20.0, help="simulated seconds per run")
@@ -75,6 +97,9 @@ def main(argv=None) -> int:
         ours = hsct_steps_per_second(n, args.seconds if n < 1000 else args.seconds / 4, args.rate)
         rate = ours['aircraft_steps_per_s']
         print(f"{n:9d} {rate:17,.0f} {rate / peer['steps_per_s_best']:16.3f}")
+    us, peer_us = per_step_microseconds(int(args.seconds * args.rate)), 1e6 / peer["steps_per_s_best"]
+    print(f"per-step Python path (SimEngine.evaluation() + step()): {us:.1f} us a step, JSBSim fdm.run() "
+          f"{peer_us:.1f} us: ratio {us / peer_us:.2f} (goal <= 0.7)")
     return 0
 
 

@@ -35,6 +35,7 @@ from pathlib import Path
 
 import numba
 from numba.core import caching, sigutils
+from numba.core.typeconv import Conversion
 
 _PACKAGE = Path(__file__).resolve().parent.parent
 #: Where kernels are cached: ``$NUMBA_CACHE_DIR`` if set, else ``~/.cache/hsct_sim/numba``; a folder per
@@ -212,7 +213,8 @@ def part(signature: str, inline: bool = False):
                     raise KernelCompileError(f"numba could not compile the part {fn.__module__}.{fn.__qualname__}"
                                              f" ({signature}): {exc}") from exc
                 got = dispatcher.overloads[args].signature.return_type
-                if got != return_type:
+                conversion = dispatcher.typingctx.can_convert(got, return_type)
+                if conversion is None or conversion > Conversion.safe:
                     raise KernelCompileError(f"the part {fn.__module__}.{fn.__qualname__} returns {got}, its "
                                              f"signature says {return_type} ({signature})")
                 dispatcher.disable_compile()

@@ -21,7 +21,17 @@ import numpy as np
 from ..core import state as S
 from ..core.compiled import kernel, part, serial_and_parallel
 from ..core.turbulence import dryden_step
-from ..vehicle.model_kernel import MH_W_STAGES, PARALLEL_FROM_AIRCRAFT, evaluate_aircraft
+from ..vehicle.model_kernel import (
+    MH_INPUT_LIMITS,
+    MH_N_ENGINE_INPUTS,
+    MH_N_OUTPUTS,
+    MH_N_STATES,
+    MH_N_SURFACES,
+    MH_W_SIZE,
+    MH_W_STAGES,
+    PARALLEL_FROM_AIRCRAFT,
+    evaluate_aircraft,
+)
 from ..vehicle.propulsion.kernels import clip
 
 EULER, RK4 = 0, 1
@@ -76,30 +86,59 @@ def advance_aircraft(x, u, wind, gust, fdata, idata, dispersion, method, dt_s, w
     return 0
 
 
-@kernel("int64(float64[:, :], float64[:, :], float64[:, :], float64[:, :], float64[:], int64[:], float64[:, :], int64, "
-        "float64, float64[:, :], float64[:, :], float64[:, :], float64[:, :], float64[:, :], float64[:, :, :], "
-        "int64[:, :], float64[:, :, :], int64[:], float64[:, ::1])", on_first_call=True)
-def step_rows(x, u_cmd, wind, gust, fdata, idata, dispersion, method, dt_s, input_limits, u, xdot, x_new, out, m_total,
-              counts, seen, status, ws):
-    """One step of each aircraft, what a Python loop calls once per step: the commanded inputs ``u_cmd`` limited
-    to their travel (``input_limits`` rows min, max; into ``u``), the evaluation with outputs at the step's
-    start (``xdot``, ``out``, ``m_total``) and the state advanced (``x_new``), all into the caller's arrays.
+# What step_rows reports (bits).
+STEP_LIMITED, STEP_FAILED, STEP_OUTSIDE = 1, 2, 4
 
-    Returns 1 if an input was limited or is not finite (the caller notes which), else 0; ``status`` per
-    aircraft as :func:`advance_aircraft`'s.
+
+@part("UniTuple(int64, 10)(int64[:])")
+def step_row_layout(idata):
+    """Offsets in a row of :func:`step_rows`'s ``rows`` of: the commanded inputs, the wind (NED, ft/s) and gust
+    (body, ft/s) given; the applied inputs, the derivative, the next state, the outputs and [M] (6 x 6)
+    returned; then the workspace (:func:`hsct_sim.vehicle.model_kernel.workspace`); and the row's width."""
+    n_in, n_st = idata[MH_N_SURFACES] + idata[MH_N_ENGINE_INPUTS], idata[MH_N_STATES]
+    u_cmd, wind, gust = 0, n_in, n_in + 3
+    u = gust + 3
+    xdot = u + n_in
+    x_new = xdot + n_st
+    out = x_new + n_st
+    m_total = out + idata[MH_N_OUTPUTS]
+    ws = m_total + 36
+    return u_cmd, wind, gust, u, xdot, x_new, out, m_total, ws, ws + idata[MH_W_SIZE]
+
+
+@kernel("int64(float64[:, :], float64[:, ::1], float64[:], int64[:], float64[:, :], int64, float64, int64[:, :], "
+        "float64[:, :, :])", on_first_call=True)
+def step_rows(x, rows, fdata, idata, dispersion, method, dt_s, counts, seen):
+    """One step of each aircraft ``x`` (n, n_states), what a Python loop calls once per step: the commanded
+    inputs limited to their travel, the evaluation with outputs at the step's start and the state advanced,
+    in and out of ``rows`` (n, width; :func:`step_row_layout`), so that the call takes few arguments (numba
+    unboxes each, about 0.4 us apiece) and allocates nothing.
+
+    Returns the ``STEP_*`` bits: an input was limited or is not finite, an aircraft's step failed (its
+    state refused or not finite, see :func:`advance_aircraft`), a lookup went outside its grid.
     """
-    limited = 0
+    u_cmd, wind, gust, u, xdot, x_new, out, m_total, ws, _ = step_row_layout(idata)
+    n_in, n_st, n_out = u - u_cmd - 6, idata[MH_N_STATES], idata[MH_N_OUTPUTS]
+    lim = idata[MH_INPUT_LIMITS]
+    flags = 0
     for a in range(x.shape[0]):
-        for i in range(u.shape[1]):
-            c = u_cmd[a, i]
-            v = clip(c, input_limits[0, i], input_limits[1, i])
+        row = rows[a]
+        for i in range(n_in):
+            c = row[u_cmd + i]
+            v = clip(c, fdata[lim + i], fdata[lim + n_in + i])
             if not v == c:          # a NaN command never compares equal
-                limited = 1
-            u[a, i] = v
-        status[a] = advance_aircraft(x[a], u[a], wind[a], gust[a], fdata, idata, dispersion[a % dispersion.shape[0]],
-                                     method, dt_s, True, xdot[a], x_new[a], out[a], m_total[a], counts[a], seen[a],
-                                     ws[a])
-    return limited
+                flags |= STEP_LIMITED
+            row[u + i] = v
+        status = advance_aircraft(x[a], row[u:u + n_in], row[wind:wind + 3], row[gust:gust + 3], fdata, idata,
+                                  dispersion[a % dispersion.shape[0]], method, dt_s, True, row[xdot:xdot + n_st],
+                                  row[x_new:x_new + n_st], row[out:out + n_out],
+                                  row[m_total:m_total + 36].reshape((6, 6)), counts[a], seen[a], row[ws:])
+        if status != 0:
+            flags |= STEP_FAILED
+        for s in range(counts.shape[1]):
+            if counts[a, s] != 0:
+                flags |= STEP_OUTSIDE
+    return flags
 
 
 def _run_steps(x, u_steps, wind, model, turbulence, stepping, records, lookups, status, ws):

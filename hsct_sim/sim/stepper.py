@@ -23,7 +23,7 @@ from ..core.tables import TableExcursions
 from ..core.turbulence import DrydenTurbulence
 from ..vehicle.model import AircraftModel
 from ..vehicle.model_kernel import workspace
-from .fixed_step import method_code, run_steps, step_rows
+from .fixed_step import STEP_FAILED, STEP_LIMITED, STEP_OUTSIDE, method_code, run_steps, step_row_layout, step_rows
 
 # What the compiled loop takes for turbulence when there is none.
 _NO_TURBULENCE = (KernelData(), 0) + KernelData().finish()
@@ -83,7 +83,7 @@ class Stepper:
         self.x = np.zeros((1, model.n_states))
         self.t0, self.k = 0.0, 0
         self._gust = None
-        self._one, self._x_next, self._wind = None, None, None
+        self._one, self._x_next = None, None
 
     def reset(self, x, t0: float = 0.0) -> None:
         self.x = np.atleast_2d(np.array(x, dtype=float))
@@ -167,35 +167,38 @@ class Stepper:
     def step_now(self, u_cmd):
         """The step with commanded inputs ``u_cmd`` (n, n_inputs) in one compiled call (fixed-step Euler or RK4,
         :func:`hsct_sim.sim.fixed_step.step_rows`): the applied inputs, the evaluation at the step's start
-        and the state at its end, into arrays kept for the next step.  Returns (applied inputs, Evaluation);
-        :meth:`commit` takes the step.  A limited or non-finite input, a refused state or a non-finite
-        result goes through :meth:`applied`/:meth:`evaluate`/:meth:`advance`, which note it or name it."""
-        n = self.x.shape[0]
-        if self._one is None or self._one[0].shape[0] != n:
-            model = self.model
-            kd, fdata, idata = model.kernel_data
-            counts, seen = kd.scratch(n)
-            self._one = (np.empty((n, model.n_inputs)), np.empty((n, model.n_states)), np.empty((n, model.n_states)),
-                         np.empty((n, model.n_outputs)), np.empty((n, 6, 6)), counts, seen, np.zeros(n, np.int64),
-                         workspace(idata, n), np.zeros((n, 3)), np.vstack([self.input_min, self.input_max]))
-        u, xdot, x_new, out, m_total, counts, seen, status, ws, no_gust, limits = self._one
-        kd, fdata, idata = self.model.kernel_data
+        and the state at its end.  Returns (applied inputs, Evaluation); :meth:`commit` takes the step.  A
+        limited input is noted as :meth:`applied` notes it; a non-finite input, a refused state or a
+        non-finite result goes through :meth:`applied`/:meth:`evaluate`/:meth:`advance`, which name it."""
+        model, n = self.model, self.x.shape[0]
+        kd, fdata, idata = model.kernel_data
+        if self._one is None or self._one[1].shape[0] != n:
+            layout = step_row_layout(idata)
+            rows = np.zeros((n, layout[-1]))
+            if self.wind_ned_fps is not None:
+                rows[:, layout[1]:layout[1] + 3] = self.wind_ned_fps
+            self._one = (step_rows.compiled(), rows, layout) + kd.scratch(n)
+        run, rows, (u_cmd_at, _, gust_at, u_at, xdot_at, x_new_at, out_at, m_at, _, _), counts, seen = self._one
+        rows[:, u_cmd_at:gust_at - 3] = u_cmd
         gust = self.gust
-        wind = self._wind_rows(n)
-        limited = step_rows(self.x, u_cmd, wind, no_gust if gust is None else gust, fdata, idata, self.model.dispersion,
-                            method_code(self.method), self.dt_s, limits, u, xdot, x_new, out, m_total, counts, seen,
-                            status, ws)
-        if counts.any():
+        if gust is not None:
+            rows[:, gust_at:gust_at + 3] = gust
+        flags = run(self.x, rows, fdata, idata, model.dispersion, method_code(self.method), self.dt_s, counts, seen)
+        if flags & STEP_OUTSIDE:
             kd.absorb(counts, seen)
             counts[...], seen[...] = kd.scratch(n)
-        if limited:
-            self.applied(u_cmd)          # notes which inputs were limited; names a non-finite one
-        if status.any():
+        if flags & STEP_FAILED:
             u = self.applied(u_cmd)
             self._x_next = None
             return u, self.evaluate(u)
-        self._x_next = x_new
-        return u.copy(), self.model.evaluation(xdot.copy(), m_total.copy(), out.copy())
+        if flags & STEP_LIMITED:
+            self.applied(u_cmd)          # notes which inputs were limited; names a non-finite one
+        block = rows[:, u_at:m_at + 36].copy()         # the step's results, kept past the next call
+        n_st = self.x.shape[1]
+        self._x_next = block[:, x_new_at - u_at:x_new_at - u_at + n_st]
+        return (block[:, :xdot_at - u_at],
+                model.evaluation(block[:, xdot_at - u_at:x_new_at - u_at], block[:, m_at - u_at:].reshape(n, 6, 6),
+                                 block[:, out_at - u_at:m_at - u_at]))
 
     def commit(self, u, ev) -> None:
         """Take the step :meth:`step_now` computed (or, after a fall-back, :meth:`advance` it)."""
@@ -203,17 +206,10 @@ class Stepper:
             self.advance(u, ev)
             return
         self.excursions.mark(self.t)
-        self.x = self._x_next.copy()
+        self.x = self._x_next
         self._x_next = None
         self.k += 1
         self._gust = None
-
-    def _wind_rows(self, n):
-        if self._wind is None or self._wind.shape[0] != n:
-            self._wind = np.zeros((n, 3))
-            if self.wind_ned_fps is not None:
-                self._wind[...] = self.wind_ned_fps
-        return self._wind
 
     @property
     def compiled(self) -> bool:

@@ -59,8 +59,8 @@ EARTH_RECORD = layout(globals(), "E_")
 (MH_EARTH, MH_MASS, MH_AERO_KIND, MH_AERO, MH_ENGINE_KIND, MH_ENGINES, MH_N_SURFACES, MH_N_ENGINE_INPUTS,
  MH_N_ENGINE_STATES, MH_N_ENGINES, MH_PROPELLANT, MH_N_PROPELLANT, MH_GEOMETRY, MH_SENSORS, MH_N_SENSORS,
  MH_RIGID, MH_TLIMIT, MH_REPORT_FORM, MH_N_OUTPUTS, MH_DISPERSED, MH_ENGINE_LIMITS, MH_N_STATES, MH_N_SLOTS,
- MH_W_THRUST, MH_W_PLAF, MH_W_SURFACES, MH_W_LIMITS, MH_W_SETTLED, MH_W_SLOTS, MH_W_STAGES, MH_W_SIZE,
- MH_SIZE) = range(32)
+ MH_INPUT_LIMITS, MH_W_THRUST, MH_W_PLAF, MH_W_SURFACES, MH_W_LIMITS, MH_W_SETTLED, MH_W_SLOTS, MH_W_STAGES,
+ MH_W_SIZE, MH_SIZE) = range(33)
 MODEL_HEADER = layout(globals(), "MH_")
 # The geometry's floats (offset MH_GEOMETRY): reference area ft^2, span ft, mean chord ft.
 G_S, G_B, G_CBAR, G_SIZE = range(4)
@@ -181,7 +181,8 @@ def pack_model(model) -> tuple:
             MH_N_SENSORS=len(model.sensors_bs_bl_wl_in), MH_RIGID=opts.rigid, MH_TLIMIT=opts.tlimit,
             MH_REPORT_FORM=opts.translational_form == "report", MH_N_OUTPUTS=len(output_names(model)),
             MH_DISPERSED=0, MH_ENGINE_LIMITS=limits, MH_N_STATES=model.n_states, MH_N_SLOTS=kd.n_slots,
-            MH_W_SIZE=at, **offsets)
+            MH_INPUT_LIMITS=kd.floats(list(model.input_min) + list(model.input_max) or [0.0]), MH_W_SIZE=at,
+            **offsets)
     return (kd,) + kd.finish()
 
 
