@@ -88,11 +88,12 @@ def test_leaving_the_table_grid_is_reported(tmp_path):
     """Out of the data's range the edge values are held, and the run says so."""
     sc = load_scenario("yaw_doublet")
     th = run_scenario(sc)
-    assert th.meta["table_lookups_clamped"] == {}
+    assert th.meta["table_lookups_outside"] == {}
     path = tmp_path / "high_alpha.yaml"
     with open(sc.source) as f:
         path.write_text(f.read().replace("w_fps: 27.092043", "w_fps: 500.0").replace("duration_s: 20.0", "duration_s: 0.5"))
     sc2 = load_scenario(path)
     th2 = run_scenario(sc2)
-    assert th2.meta["table_lookups_clamped"].get("aero.mach_alpha", 0) > 0    # alpha ~ 26 deg > 20 deg edge
+    outside = th2.meta["table_lookups_outside"]                  # alpha ~ 26 deg > 20 deg edge
+    assert sum(n for tables, n in outside.items() if "CL_basic" in tables) > 0
     assert "outside their grids" in summary(sc2, {"euler": th2})

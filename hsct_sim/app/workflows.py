@@ -86,7 +86,7 @@ def run_and_report(scenario_name: str, out_dir, methods=None, rerun: str | None 
 
 def run_report(th) -> dict:
     """A run's report of what it bent or could not do: clamped inputs, table excursions, warnings, stop."""
-    keys = ("inputs_clamped", "table_excursions", "table_lookups_clamped", "warnings", "stopped")
+    keys = ("inputs_clamped", "table_excursions", "table_lookups_outside", "warnings", "stopped")
     return {k: th.meta.get(k) for k in keys}
 
 

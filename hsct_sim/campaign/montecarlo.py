@@ -54,9 +54,9 @@ def run_batch(spec: CampaignSpec, indices, scenario: Scenario | None = None) -> 
     indices = [int(i) for i in indices]
     try:
         batch, th = fly(spec, scenario, indices)
-        clamped = th.meta.get("table_lookups_clamped") or {}
-        failure = None if not clamped else "left the data tables' range (lookups clamped: " + ", ".join(
-            f"{k} {v}" for k, v in sorted(clamped.items())) + ")"
+        outside = th.meta.get("table_lookups_outside") or {}
+        failure = None if not outside else "left the data tables' range (lookups outside the grid: " + "; ".join(
+            f"{k} {v}" for k, v in sorted(outside.items())) + ")"
     except SimulationError as exc:
         failure = f"diverged: {exc}"
     if failure is not None:

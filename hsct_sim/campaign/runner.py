@@ -26,6 +26,7 @@ import pyarrow as pa
 import pyarrow.parquet as pq
 import yaml
 
+from ..core.errors import HsctSimError
 from .spec import CampaignSpec, parse_campaign
 
 RAY_TASK_RETRIES = 5
@@ -33,7 +34,7 @@ SPEC_NAME = "campaign.yaml"
 RESULTS_NAME = "results.parquet"
 
 
-class CampaignError(RuntimeError):
+class CampaignError(HsctSimError, RuntimeError):
     """A campaign cannot start or finish as asked (another campaign in the folder, runs missing, ...)."""
 
 

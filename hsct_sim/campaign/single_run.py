@@ -51,7 +51,7 @@ def campaign_runs(spec: CampaignSpec, wanted) -> dict:
             continue
         try:
             batch, th = fly(spec, scenario, indices)
-            flights = None if not th.meta.get("table_lookups_clamped") else {}
+            flights = None if not th.meta.get("table_lookups_outside") else {}
         except SimulationError:
             flights = {}
         for index in mine:

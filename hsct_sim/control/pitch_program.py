@@ -37,13 +37,14 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..core import state as S
+from ..core.errors import HsctSimError
 from ..core.units import DEG_PER_RAD
 
 _KEYS = {"time_s", "theta_deg", "k_theta_deg_per_deg", "k_q_deg_per_dps", "elevator", "elevator_limit_deg",
          "description", "provenance"}
 
 
-class PitchProgramError(ValueError):
+class PitchProgramError(HsctSimError, ValueError):
     pass
 
 

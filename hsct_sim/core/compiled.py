@@ -37,6 +37,8 @@ import numba
 from numba.core import caching, sigutils
 from numba.core.typeconv import Conversion
 
+from .errors import HsctSimError
+
 _PACKAGE = Path(__file__).resolve().parent.parent
 #: Where kernels are cached: ``$NUMBA_CACHE_DIR`` if set, else ``~/.cache/hsct_sim/numba``; a folder per
 #: module and dependency chain below it.
@@ -121,7 +123,7 @@ class _PackageCacheLocator(caching._SourceFileBackedLocatorMixin, caching._Cache
 caching.CacheImpl._locator_classes.insert(0, _PackageCacheLocator)
 
 
-class KernelCompileError(RuntimeError):
+class KernelCompileError(HsctSimError, RuntimeError):
     """A physics kernel could not be compiled."""
 
 

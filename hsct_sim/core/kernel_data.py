@@ -13,8 +13,8 @@ descriptor in ``idata`` (see :func:`stack_lookup`) and its breakpoints and
 values in ``fdata``.  Each stack axis gets a *slot*: the kernels count the
 lookups that fell outside the grid per slot and aircraft (``counts``) and the
 lowest and highest coordinate seen outside it (``seen``);
-:meth:`KernelData.absorb` hands those back to the stacks, which report them
-(:class:`hsct_sim.core.tables.TableExcursions`) as the NumPy lookups did.
+:meth:`KernelData.absorb` hands those to the caller's log
+(:class:`hsct_sim.core.lookup_log.LookupLog`), or to the stacks' own counters.
 """
 from __future__ import annotations
 
@@ -112,14 +112,19 @@ class KernelData:
             self._seen[..., 0], self._seen[..., 1] = np.inf, -np.inf
         return np.zeros((n_aircraft, slots), dtype=np.int64), self._seen.repeat(n_aircraft, axis=0)
 
-    def absorb(self, counts, seen) -> int:
-        """Hand the kernel's out-of-grid counts back to the stacks; return how many lookups went out."""
+    def absorb(self, counts, seen, log=None) -> int:
+        """Hand the kernel's out-of-grid counts to the caller's ``log`` (a
+        :class:`~hsct_sim.core.lookup_log.LookupLog`), or without one to the stacks' own lifetime counters;
+        return how many lookups went out."""
         total = int(counts.sum())
         if total:
             per_slot, lo, hi = counts.sum(axis=0), seen[..., 0].min(axis=0), seen[..., 1].max(axis=0)
             for stack, slot in self.stacks:
-                stack.note_outside(per_slot[slot:slot + len(stack.breakpoints)],
-                                   lo[slot:slot + len(stack.breakpoints)], hi[slot:slot + len(stack.breakpoints)])
+                axes = slice(slot, slot + len(stack.breakpoints))
+                if log is None:
+                    stack.note_outside(per_slot[axes], lo[axes], hi[axes])
+                else:
+                    log.note(stack, per_slot[axes], lo[axes], hi[axes])
         return total
 
 

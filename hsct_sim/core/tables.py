@@ -29,10 +29,11 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .compiled import kernel
+from .errors import HsctSimError
 from .kernel_data import KernelData, stack_lookup
 
 
-class DataFileError(ValueError):
+class DataFileError(HsctSimError, ValueError):
     """A data file or one of its fields is missing, malformed or inconsistent."""
 
     def __init__(self, source: str, field_name: str, message: str):
@@ -42,8 +43,6 @@ class DataFileError(ValueError):
 
 
 _EXTRAPOLATIONS = ("clamp", "linear")
-# Lookups outside a grid by any stack in the process: lets TableExcursions.mark see in O(1) that nothing went out.
-_OUTSIDE_TOTAL = [0]
 _TABLE_KEYS = {"provenance", "axes", "values", "extrapolation", "units"}
 
 
@@ -156,7 +155,6 @@ class TableStack:
         if not n_out:
             return
         self.out_of_range_count += n_out
-        _OUTSIDE_TOTAL[0] += n_out
         for d, n in enumerate(axis_counts):
             if n:
                 self.axis_out_counts[d] += int(n)
@@ -179,81 +177,6 @@ class TableStack:
         _interpolate(stacked, fdata, idata, desc, out, counts[0], seen[0])
         kd.absorb(counts, seen)
         return out.reshape(shape + (out.shape[1],))
-
-
-class TableExcursions:
-    """Which input of which table went how far outside its grid, and when, over a run.
-
-    Built on the table stacks a model's kernel data hold (:class:`~hsct_sim.core.kernel_data.KernelData`);
-    :meth:`mark` is called at every step and costs one comparison when nothing went out.
-    """
-
-    def __init__(self, kernel_data: KernelData):
-        self.stacks = sorted({id(s): s for s, _ in kernel_data.stacks}.values(), key=lambda s: (s.source, s.names))
-        self._total = _OUTSIDE_TOTAL[0]
-        self._last = [list(s.axis_out_counts) for s in self.stacks]
-        self.first_t = [[None] * len(s.axis_names) for s in self.stacks]
-        self.last_t = [[None] * len(s.axis_names) for s in self.stacks]
-        self._start = [(list(s.axis_out_counts), [list(a) for a in s.axis_seen]) for s in self.stacks]
-
-    def mark(self, t_s: float) -> None:
-        """Note the lookups outside a grid made since the last mark (during the step that starts at ``t_s``)."""
-        if _OUTSIDE_TOTAL[0] == self._total:
-            return
-        self._total = _OUTSIDE_TOTAL[0]
-        for i, s in enumerate(self.stacks):
-            for d, n in enumerate(s.axis_out_counts):
-                if n != self._last[i][d]:
-                    self._last[i][d] = n
-                    if self.first_t[i][d] is None:
-                        self.first_t[i][d] = t_s
-                    self.last_t[i][d] = t_s
-
-    def note_steps(self, kernel_data, slot_steps, t0_s: float, dt_s: float) -> None:
-        """Take the first and last step (``slot_steps`` (slots, 2), -1 for none) of a compiled run's lookups
-        outside a grid, per slot of ``kernel_data``, as :meth:`mark` would have noted them step by step."""
-        index = {id(s): i for i, s in enumerate(self.stacks)}
-        for stack, slot in kernel_data.stacks:
-            i = index.get(id(stack))
-            if i is None:
-                continue
-            for d in range(len(stack.axis_names)):
-                first, last = slot_steps[slot + d]
-                if first >= 0:
-                    if self.first_t[i][d] is None:
-                        self.first_t[i][d] = t0_s + first * dt_s
-                    self.last_t[i][d] = t0_s + last * dt_s
-                self._last[i][d] = stack.axis_out_counts[d]
-        self._total = _OUTSIDE_TOTAL[0]
-
-    def report(self) -> list:
-        """One dict per (table group, input) that went outside its grid since this object was made:
-        tables, input, grid [lo, hi], seen [lowest, highest] outside, lookups, first and last step start time (s)."""
-        out = []
-        for i, s in enumerate(self.stacks):
-            counts0, _ = self._start[i]
-            for d, axis in enumerate(s.axis_names):
-                n = s.axis_out_counts[d] - counts0[d]
-                if n:
-                    bp = s.breakpoints[d]
-                    out.append({"tables": ", ".join(s.names), "source": s.source, "input": axis,
-                                "grid": [float(bp[0]), float(bp[-1])], "seen": list(s.axis_seen[d]),
-                                "lookups": n, "first_t_s": self.first_t[i][d], "last_t_s": self.last_t[i][d]})
-        return out
-
-
-def excursion_lines(report) -> list:
-    """Human-readable lines of a :meth:`TableExcursions.report`."""
-    lines = []
-    for r in report:
-        lo, hi = r["grid"]
-        seen_lo, seen_hi = r["seen"]
-        parts = ([f"down to {seen_lo:.6g}"] if seen_lo < lo else []) + ([f"up to {seen_hi:.6g}"] if seen_hi > hi else [])
-        when = ("" if r["first_t_s"] is None else
-                f", in the steps from t = {r['first_t_s']:.4g} s to {r['last_t_s']:.4g} s")
-        lines.append(f"{r['input']} went {' and '.join(parts)} (grid {lo:g} to {hi:g}) in {r['tables']} "
-                     f"[{r['source']}]: {r['lookups']} lookups held at the edge{when}")
-    return lines
 
 
 @kernel("void(float64[:, :], float64[:], int64[:], int64, float64[:, :], int64[:], float64[:, :])", on_first_call=True)

@@ -21,7 +21,7 @@ def record_time_history(th, scenario, path, extra_metadata: dict | None = None, 
 
     Every topic the node publishes for the run is written, with the run's
     configuration as metadata and the vehicle's data files attached, so
-    :func:`hsct_sim.recording.reproduce` can re-run it from the file alone.
+    :func:`hsct_sim.app.workflows.reproduce` can re-run it from the file alone.
     Messages are interleaved in time order as a live recording would be.
     """
     meta = run_metadata(scenario, method=th.meta.get("method"), dt_s=th.meta.get("dt_s"),

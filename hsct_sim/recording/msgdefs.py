@@ -19,6 +19,8 @@ import sys
 from functools import lru_cache
 from pathlib import Path
 
+from ..core.errors import HsctSimError
+
 PRIMITIVES = frozenset({"bool", "byte", "char", "float32", "float64", "int8", "uint8", "int16", "uint16",
                         "int32", "uint32", "int64", "uint64", "string", "wstring"})
 SEPARATOR = "=" * 80
@@ -27,7 +29,7 @@ _REPO = Path(__file__).resolve().parents[2]
 SHIPPED = Path(__file__).resolve().parent / "msg"      # <pkg>/<Type>.msg of the standard types the logs use
 
 
-class MessageDefinitionNotFound(LookupError):
+class MessageDefinitionNotFound(HsctSimError, LookupError):
     """A .msg file is in none of the searched share directories."""
 
 

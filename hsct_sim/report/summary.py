@@ -52,10 +52,10 @@ def summary(scenario, runs: dict) -> str:
     if varies:
         lines += _boost_table(runs, si)
     for method, run in runs.items():       # every integrator's run has its own excursions
-        clamped = run.meta.get("table_lookups_clamped")
+        clamped = run.meta.get("table_lookups_outside")
         if clamped:
             lines.append("")
-            lines.append(f"warning ({method}): data tables were evaluated outside their grids (edge values held): "
+            lines.append(f"warning ({method}): data tables were evaluated outside their grids: "
                          f"{clamped}")
         lines += [f"warning ({method}): {w}" for w in run.meta.get("warnings", ())]
         if run.meta.get("stopped"):

@@ -15,12 +15,11 @@ import numpy as np
 from ..analysis import linearize as linearize_lib
 from ..analysis import qualities as qualities_lib
 from ..analysis import trim as trim_lib
+from ..analysis.trim_options import OPTIONS as TRIM_OPTIONS
+from ..core.errors import HsctSimError
 
-TRIM_OPTIONS = ("report_level", "notrim", "straight_level", "pushover_pullup", "level_turn",
-                "thrust_stabilized_turn", "beta", "specific_power")
 
-
-class AnalysisError(ValueError):
+class AnalysisError(HsctSimError, ValueError):
     pass
 
 

@@ -13,8 +13,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..core.errors import HsctSimError
 
-class CommandRejected(ValueError):
+
+class CommandRejected(HsctSimError, ValueError):
     """A command failed validation; ``reason`` says why, ``kind`` classifies it for counters."""
 
     def __init__(self, kind: str, reason: str):

@@ -20,6 +20,7 @@ from pathlib import Path
 import yaml
 
 from ..core.config_io import config_dir
+from ..core.errors import HsctSimError
 from ..sim.scenario import Scenario, load_scenario
 
 TOPICS = ("clock", "state", "accelerometers", "engines", "imu", "odometry", "tf", "applied", "mass")
@@ -27,7 +28,7 @@ TOPICS = ("clock", "state", "accelerometers", "engines", "imu", "odometry", "tf"
 _ROS_OWN = {"use_sim_time", "start_type_description_service"}
 
 
-class ConfigError(ValueError):
+class ConfigError(HsctSimError, ValueError):
     pass
 
 

@@ -32,6 +32,7 @@ import sys
 import time
 from pathlib import Path
 
+from ..core.errors import HsctSimError
 from . import environment, shutdown
 
 if __name__ == "__main__":
@@ -69,7 +70,7 @@ PREFIXES = tuple(p for p, _, _ in _TRIM_PREFIXED) + ("trim.text_targets.",)
 _KNOWN = {p.name for p in PARAMETERS}
 
 
-class ControllerError(RuntimeError):
+class ControllerError(HsctSimError, RuntimeError):
     pass
 
 

@@ -31,6 +31,7 @@ from pathlib import Path
 import yaml
 
 from ..core.config_io import config_dir
+from ..core.errors import HsctSimError
 from .environment import ros_environment
 from .shutdown import block_stop_signals
 
@@ -42,7 +43,7 @@ STOP_ORDER = ("controller", "recorder", "dynamics")
 NAMESPACE = "/hsct"
 
 
-class LaunchError(RuntimeError):
+class LaunchError(HsctSimError, RuntimeError):
     pass
 
 

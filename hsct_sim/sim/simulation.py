@@ -8,7 +8,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..core.config_io import InputWarning
-from ..core.tables import excursion_lines
+from ..core.lookup_log import excursion_lines
 from ..core.units import shown, si_name, unit_of_name
 from ..vehicle.model import AircraftModel
 from .stepper import SimulationError, Stepper
@@ -111,13 +111,12 @@ def simulate(model: AircraftModel, x0, inputs, t_final_s: float, dt_s: float, me
                       f"{n_steps * dt_s:g} s", InputWarning, stacklevel=2)
     stepper = Stepper(model, method, dt_s, wind_ned_fps, turbulence)
     stepper.reset(x0)
-    clamped_before = model.table_out_of_range_counts()
     rec = ([], [], [], [], [])           # blocks of: time, state, applied input, commanded input, outputs
     every = max(1, n_steps // 200)
     n = stepper.x.shape[0]
 
     def history(stopped=None):
-        return _history(model, stepper, rec, clamped_before, stopped)
+        return _history(model, stepper, rec, stopped)
     try:
         # A schedule known ahead (InputSchedule.over) runs in compiled calls; any other callable is called at
         # each step, when the step starts, as before.
@@ -196,11 +195,10 @@ def _compiled_steps(stepper, inputs, n_steps, record_every, progress, every, rec
             progress(k - 1, n_steps)
 
 
-def _history(model, stepper, rec, clamped_before, stopped) -> TimeHistory:
+def _history(model, stepper, rec, stopped) -> TimeHistory:
     times, xs, us, cmds, outs = rec
     outputs = {name: np.concatenate([o[name] for o in outs]) for name in (outs[0] if outs else ())}
     times, xs, us, cmds = ([np.concatenate(blocks)] if blocks else [] for blocks in (times, xs, us, cmds))
-    clamped = {k: v - clamped_before.get(k, 0) for k, v in model.table_out_of_range_counts().items()}
     excursions = stepper.excursions.report()
     inputs_clamped = {name: {"first_t_s": a, "last_t_s": b, "most_commanded": float(w), "steps": n,
                              "limits": [float(model.input_min[model.input_index(name)]),
@@ -215,7 +213,7 @@ def _history(model, stepper, rec, clamped_before, stopped) -> TimeHistory:
                        us[0] if us else empty, outputs, model.state_names,
                        model.state_units, model.input_names,
                        {"dt_s": stepper.dt_s, "method": stepper.method,
-                        "table_lookups_clamped": {k: v for k, v in clamped.items() if v},
+                        "table_lookups_outside": stepper.excursions.by_tables(),
                         "table_excursions": excursions, "inputs_clamped": inputs_clamped,
                         "warnings": notes, "stopped": stopped},
                        tuple(model.input_units), cmds[0] if cmds else empty)

@@ -17,9 +17,10 @@ from __future__ import annotations
 import numpy as np
 
 from ..core import state as S
+from ..core.errors import HsctSimError
 from ..core.integrators import get_stepper
 from ..core.kernel_data import KernelData
-from ..core.tables import TableExcursions
+from ..core.lookup_log import LookupLog
 from ..core.turbulence import DrydenTurbulence
 from ..vehicle.model import AircraftModel
 from ..vehicle.model_kernel import workspace
@@ -29,7 +30,7 @@ from .fixed_step import STEP_FAILED, STEP_LIMITED, STEP_OUTSIDE, method_code, ru
 _NO_TURBULENCE = (KernelData(), 0) + KernelData().finish()
 
 
-class SimulationError(RuntimeError):
+class SimulationError(HsctSimError, RuntimeError):
     """A step failed (non-finite input or state, or the model refused the state); the state was not changed.
 
     ``t_s``, ``step`` and ``state`` (n, n_states) say where; ``partial`` is what was computed before
@@ -78,7 +79,7 @@ class Stepper:
         self.wind_ned_fps = wind_ned_fps
         self.turbulence = turbulence
         self.input_min, self.input_max = np.asarray(model.input_min, float), np.asarray(model.input_max, float)
-        self.excursions = TableExcursions(model.kernel_data[0])
+        self.excursions = LookupLog(model.kernel_data[0])     # this run's lookups outside the grids, its own
         self.clamped = {}            # input name -> [first t, last t, most commanded, count of steps]
         self.x = np.zeros((1, model.n_states))
         self.t0, self.k = 0.0, 0
@@ -122,7 +123,8 @@ class Stepper:
         """The model at the current state with applied inputs ``u`` (n, n_inputs) and this step's gust."""
         try:
             with np.errstate(all="ignore"):        # non-finite results are caught and named by advance
-                return self.model.evaluate(self.x, u, self.wind_ned_fps, self.gust, want_outputs=want_outputs)
+                return self.model.evaluate(self.x, u, self.wind_ned_fps, self.gust, want_outputs=want_outputs,
+                                           lookups=self.excursions)
         except SimulationError:
             raise
         except Exception as exc:                  # the model's own checks (altitude out of the atmosphere ...)
@@ -144,7 +146,7 @@ class Stepper:
                     names = [self.model.state_names[i] for i in np.flatnonzero(bad)]
                     raise self._failure(f"non-finite state ({', '.join(names)}) inside an integrator stage "
                                         f"at t = {tt:.4f} s", names)
-                return self.model.derivatives(xx, u, self.wind_ned_fps, gust)
+                return self.model.derivatives(xx, u, self.wind_ned_fps, gust, lookups=self.excursions)
             try:
                 with np.errstate(all="ignore"):
                     x_new = self._integrate(stage, self.t, self.x, self.dt_s)
@@ -185,7 +187,7 @@ class Stepper:
             rows[:, gust_at:gust_at + 3] = gust
         flags = run(self.x, rows, fdata, idata, model.dispersion, method_code(self.method), self.dt_s, counts, seen)
         if flags & STEP_OUTSIDE:
-            kd.absorb(counts, seen)
+            kd.absorb(counts, seen, self.excursions)
             counts[...], seen[...] = kd.scratch(n)
         if flags & STEP_FAILED:
             u = self.applied(u_cmd)
@@ -251,7 +253,7 @@ class Stepper:
                          (turb is not None, noise, z_u, s_lat, scale, tf, ti, toffset, tcounts, tseen),
                          (method_code(self.method), self.dt_s, record_every), (rec_x, rec_out),
                          (counts, seen, slot_steps), status, workspace(idata, n))
-        kd.absorb(counts, seen)
+        kd.absorb(counts, seen, self.excursions)
         tkd.absorb(tcounts, tseen)
         self.excursions.note_steps(kd, slot_steps, self.t, self.dt_s)
         self.x = x

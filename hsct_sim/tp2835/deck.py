@@ -47,6 +47,8 @@ import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from ..core.errors import HsctSimError
+
 _MARKS = set("I|,~*'`")
 _NUMBER = re.compile(r"[+-]?(?:\d+\.\d*|\.\d+|\d+)(?:[Ee][+-]\d\d|[Ee]\d\d)?")
 _FULL_NUMBER = re.compile(r"^" + _NUMBER.pattern + r"$")
@@ -74,7 +76,7 @@ SUBOPTIONS = {
 GENERALIZED_WORDS = ("NONSTANDARD", "NON-STANDARD", "GENERALIZED", "EXTENDED")
 
 
-class DeckError(ValueError):
+class DeckError(HsctSimError, ValueError):
     """A deck record that cannot be read; names the line and what was expected."""
 
     def __init__(self, source: str, line: int, message: str):

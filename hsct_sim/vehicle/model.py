@@ -207,21 +207,25 @@ class AircraftModel:
         return states
 
     def table_out_of_range_counts(self) -> dict:
-        """Table lookups that fell outside their grids (and were clamped), per component table group."""
+        """Table lookups outside their grids made without a caller's log (see :meth:`evaluate`) since load, per
+        component table group (the tables' lifetime counters)."""
         counts = {f"aero.{k}": v for k, v in self.vehicle.aero.out_of_range_counts().items()}
         if self.engines:
             counts.update({f"engines.{k}": v for k, v in self.engines.out_of_range_counts().items()})
         return counts
 
-    def derivatives(self, x, u, wind_ned_fps=None, gust_body_fps=None) -> np.ndarray:
-        return self.evaluate(x, u, wind_ned_fps, gust_body_fps, want_outputs=False).xdot
+    def derivatives(self, x, u, wind_ned_fps=None, gust_body_fps=None, lookups=None) -> np.ndarray:
+        return self.evaluate(x, u, wind_ned_fps, gust_body_fps, want_outputs=False, lookups=lookups).xdot
 
-    def evaluate(self, x, u, wind_ned_fps=None, gust_body_fps=None, want_outputs: bool = True) -> Evaluation:
+    def evaluate(self, x, u, wind_ned_fps=None, gust_body_fps=None, want_outputs: bool = True,
+                 lookups=None) -> Evaluation:
         """State derivative (and outputs) for states x (n, n_states) and inputs u (n, n_inputs).
 
         ``wind_ned_fps``: steady wind, local NED axes (n, 3); ``gust_body_fps``:
         turbulence, body axes (n, 3) (report section 8.1).  One call of the compiled
         evaluation (:mod:`hsct_sim.vehicle.model_kernel`), aircraft in parallel for large batches.
+        ``lookups``: the caller's :class:`~hsct_sim.core.lookup_log.LookupLog` of table lookups outside
+        their grids (without one, the tables' own lifetime counters take them).
         """
         x = np.atleast_2d(np.asarray(x, dtype=float))
         u = np.atleast_2d(np.asarray(u, dtype=float))
@@ -240,7 +244,7 @@ class AircraftModel:
         if outside < 0:
             check_altitude(x[status != 0, S.H])
         if outside:
-            kd.absorb(counts, seen)
+            kd.absorb(counts, seen, lookups)
         if not want_outputs:
             return Evaluation(xdot, mass_matrix=m_total)
         return self.evaluation(xdot, m_total, out)

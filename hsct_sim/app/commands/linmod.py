@@ -82,7 +82,7 @@ def run(args) -> int:
     point = equilibrium_report(model, x0, u0)
     lm = linearize(model, x0, u0, one_sided=args.one_sided, **opts)
     clamped = {k: v - before.get(k, 0) for k, v in model.table_out_of_range_counts().items() if v - before.get(k, 0)}
-    lm.meta = {**lm.meta, "residual_accelerations": point["residuals"], "table_lookups_clamped": clamped}
+    lm.meta = {**lm.meta, "residual_accelerations": point["residuals"], "table_lookups_outside": clamped}
     print(f"linear model at {where}: {len(lm.state_names)} states, {len(lm.input_names)} inputs, "
           f"{len(lm.output_names)} outputs, {lm.formulation} form, "
           f"{'preferred' if opts['preferred'] else 'body-axis'} states, {'degrees' if opts['degrees'] else 'radians'}")
@@ -95,8 +95,8 @@ def run(args) -> int:
     if point["warning"]:
         warnings.warn(point["warning"], InputWarning, stacklevel=1)
     if clamped:
-        warnings.warn(f"data tables were evaluated outside their grids (edge values held) at the point or its "
-                      f"perturbations: {clamped}; the derivatives there are those of the held edge values",
+        warnings.warn(f"data tables were evaluated outside their grids at the point or its "
+                      f"perturbations: {clamped}; the derivatives there are those of the tables' edge or extrapolation",
                       InputWarning, stacklevel=1)
     print("modes:")
     print(mode_table(lm))
