@@ -187,8 +187,9 @@ class Stepper:
             rows[:, gust_at:gust_at + 3] = gust
         flags = run(self.x, rows, fdata, idata, model.dispersion, method_code(self.method), self.dt_s, counts, seen)
         if flags & STEP_OUTSIDE:
-            kd.absorb(counts, seen, self.excursions)
-            counts[...], seen[...] = kd.scratch(n)
+            self.excursions.note_counts(counts, seen)
+            counts[...] = 0
+            seen[..., 0], seen[..., 1] = np.inf, -np.inf
         if flags & STEP_FAILED:
             u = self.applied(u_cmd)
             self._x_next = None
@@ -253,7 +254,7 @@ class Stepper:
                          (turb is not None, noise, z_u, s_lat, scale, tf, ti, toffset, tcounts, tseen),
                          (method_code(self.method), self.dt_s, record_every), (rec_x, rec_out),
                          (counts, seen, slot_steps), status, workspace(idata, n))
-        kd.absorb(counts, seen, self.excursions)
+        self.excursions.note_counts(counts, seen)
         tkd.absorb(tcounts, tseen)
         self.excursions.note_steps(kd, slot_steps, self.t, self.dt_s)
         self.x = x
