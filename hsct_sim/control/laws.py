@@ -32,9 +32,10 @@ from dataclasses import dataclass, field
 import numpy as np
 import yaml
 
+from ..core.limits import clamp
 from ..core.units import DEG_PER_RAD
 from .maneuvers import InputSchedule, parse_maneuvers
-from .pitch_program import PitchProgram, clamp
+from .pitch_program import PitchProgram
 
 
 @dataclass

@@ -38,6 +38,7 @@ import numpy as np
 
 from ..core import state as S
 from ..core.errors import HsctSimError
+from ..core.limits import clamp
 from ..core.units import DEG_PER_RAD
 
 _KEYS = {"time_s", "theta_deg", "k_theta_deg_per_deg", "k_q_deg_per_dps", "elevator", "elevator_limit_deg",
@@ -118,9 +119,6 @@ class PitchProgram:
         return cls(tuple(t), tuple(th), {str(k): float(v) for k, v in elevator.items()}, **vals)
 
 
-def clamp(u, u_min, u_max):
-    """Inputs clamped to the vehicle's limits (what the controller node sends; the node rejects beyond them)."""
-    return np.minimum(np.maximum(u, u_min), u_max)
 
 
 class PitchProgramFeedback:

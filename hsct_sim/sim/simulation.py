@@ -8,6 +8,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..core.config_io import InputWarning
+from ..core.limits import clamp
 from ..core.lookup_log import excursion_lines
 from ..core.units import shown, si_name, unit_of_name
 from ..vehicle.model import AircraftModel
@@ -176,7 +177,7 @@ def _compiled_steps(stepper, inputs, n_steps, record_every, progress, every, rec
     u_cmd = inputs.over(times)
     u_cmd = np.ascontiguousarray(np.broadcast_to(u_cmd[:, None, :] if u_cmd.ndim == 2 else u_cmd,
                                                  (n_steps, n, model.n_inputs)))
-    u = np.minimum(np.maximum(u_cmd, stepper.input_min), stepper.input_max)
+    u = clamp(u_cmd, stepper.input_min, stepper.input_max)
     if not (u == u_cmd).all():
         return
     chunk = min(every if progress is not None else n_steps, _MAX_CHUNK)

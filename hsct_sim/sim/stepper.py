@@ -20,6 +20,7 @@ from ..core import state as S
 from ..core.errors import HsctSimError
 from ..core.integrators import get_stepper
 from ..core.kernel_data import KernelData
+from ..core.limits import clamp
 from ..core.lookup_log import LookupLog
 from ..core.turbulence import DrydenTurbulence
 from ..vehicle.model import AircraftModel
@@ -108,7 +109,7 @@ class Stepper:
         """The inputs the actuators apply for the commanded ``u_cmd`` (n, n_inputs): limited to their travel
         (geometry surface limits, engine input limits), as a real actuator stops at its end.  Each clamped
         input is noted in :attr:`clamped`."""
-        u = np.minimum(np.maximum(u_cmd, self.input_min), self.input_max)
+        u = clamp(u_cmd, self.input_min, self.input_max)
         if not (u == u_cmd).all():          # one test per step; a NaN command never compares equal, so lands here
             self._check_finite(u_cmd, "input")
             for i in np.flatnonzero(np.any(u != u_cmd, axis=0)):

@@ -32,6 +32,7 @@ import numpy as np
 from ...core.atmosphere import check_altitude
 from ...core.config_io import check_keys, number, require
 from ...core.kernel_data import KernelData
+from ...core.limits import clamp
 from ...core.tables import DataFileError
 from .engine_set import EngineSet
 from .kernels import ENGINES_ROCKET, G1, M_PROP, RK_FLOATS, TAU
@@ -98,7 +99,7 @@ class RocketMotor(EngineSet):
 
     def steady_states(self, inputs) -> np.ndarray:
         """States in equilibrium at the commands (n, m) -> (n, k); the propellant is set by the caller."""
-        cmd = np.minimum(np.maximum(np.atleast_2d(np.asarray(inputs, dtype=float)), self.input_min), self.input_max)
+        cmd = clamp(np.atleast_2d(np.asarray(inputs, dtype=float)), self.input_min, self.input_max)
         x = np.zeros(cmd.shape[:-1] + (len(self.state_names),))
         x[..., TAU] = cmd[..., 0]
         if self.gimballed:
