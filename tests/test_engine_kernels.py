@@ -38,7 +38,8 @@ def _random(engines, seed, burning=True):
 def test_batch_kernel_is_the_per_aircraft_kernel_looped(name, tlimit):
     engines = ENGINES[name]
     x, u, h, mach = _random(engines, 1)
-    kd, o, fdata, idata, (k, ns, _) = packed(engines)
+    kd, o, fdata, idata = packed(engines)
+    k, ns = engines.count, len(engines.state_names)
     thrust, f_arc, xdot, plaf = np.empty((N, k)), np.empty((N, 6)), np.empty((N, ns)), np.empty((N, k))
     counts, seen = kd.scratch(N)
     engines_batch(engines.kernel_kind, PART_EVALUATE, fdata, idata, o, x, u, h, mach, tlimit, thrust, f_arc, xdot,

@@ -18,6 +18,8 @@ lowest and highest coordinate seen outside it (``seen``);
 """
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 
 from .compiled import part
@@ -25,6 +27,17 @@ from .compiled import part
 # Stack descriptor layout in idata, from its offset o: then (breakpoint start, size) per axis.
 DESC_AXES, DESC_TABLES, DESC_CLAMP, DESC_VALUES, DESC_SLOT, DESC_FIRST_AXIS = range(6)
 MAX_AXES = 3
+
+
+class Packed(NamedTuple):
+    """A component packed for the kernels, the one shape of every packed component (model, aero model,
+    engine set, mass model, table stack, turbulence): its builder (the table stacks and their slots), the
+    offset of its header (``idata``) or descriptor, and the two arrays."""
+
+    kd: KernelData
+    offset: int
+    fdata: np.ndarray
+    idata: np.ndarray
 
 
 def layout(namespace: dict, prefix: str) -> tuple:
@@ -103,6 +116,10 @@ class KernelData:
     def finish(self) -> tuple[np.ndarray, np.ndarray]:
         """The arrays the kernels take (at least one element each, so the signatures hold for empty data)."""
         return np.array(self._f or [0.0], dtype=float), np.array(self._i or [0], dtype=np.int64)
+
+    def packed(self, offset: int) -> Packed:
+        """This builder finished, as the :class:`Packed` of the component whose header is at ``offset``."""
+        return Packed(self, int(offset), *self.finish())
 
     def scratch(self, n_aircraft: int) -> tuple[np.ndarray, np.ndarray]:
         """Per-aircraft out-of-grid ``counts`` (n, slots) and ``seen`` (n, slots, 2) for one kernel call."""

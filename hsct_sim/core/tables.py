@@ -165,7 +165,7 @@ class TableStack:
         """Multilinear interpolation at the points (arrays broadcast together); shape (..., n_tables)."""
         if self._packed is None:
             kd = KernelData()
-            self._packed = (kd, kd.table_stack(self)) + kd.finish()
+            self._packed = kd.packed(kd.table_stack(self))
         kd, desc, fdata, idata = self._packed
         points = np.broadcast_arrays(*(np.asarray(x, dtype=float) for x in args))
         shape = points[0].shape

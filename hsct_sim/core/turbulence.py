@@ -222,8 +222,7 @@ class DrydenTurbulence:
         self._sigmas = TableStack([t["sigma_u_fps"], t["sigma_w_fps"]])
         self._scales = TableStack([t["L_u_ft"], t["L_w_ft"]])
         self._kd = KernelData()
-        self._offset = self.pack(self._kd)
-        self._fdata, self._idata = self._kd.finish()
+        self._packed = self._kd.packed(self.pack(self._kd))
         self._z_u = np.empty(self.n)
         self._s_lat = np.empty((self.n, 2, 2))      # (aircraft, component v/w, state s1/s2)
         self.seed = seed
@@ -245,9 +244,9 @@ class DrydenTurbulence:
         self._s_lat[:] = self._rng.standard_normal((self.n, 2, 2)) @ _LAT_CHOL.T
 
     @property
-    def kernel_data(self) -> tuple:
-        """``(KernelData, offset, fdata, idata)``: the filters' tables packed for :func:`dryden_step`."""
-        return self._kd, self._offset, self._fdata, self._idata
+    def kernel_data(self):
+        """The filters' tables packed for :func:`dryden_step` (a :class:`~hsct_sim.core.kernel_data.Packed`)."""
+        return self._packed
 
     def state_arrays(self) -> tuple[np.ndarray, np.ndarray]:
         """The filter states :func:`dryden_step` updates in place: z_u (n,) and s_lat (n, 2, 2).
@@ -292,7 +291,8 @@ class DrydenTurbulence:
         noise = self._rng.standard_normal((self.n, 3))
         gusts = np.empty((self.n, 3))
         counts, seen = self._kd.scratch(self.n)
-        _dryden_batch(self._fdata, self._idata, self._offset, self._z_u, self._s_lat, noise, dt, v, h, gusts,
+        kd, offset, fdata, idata = self._packed
+        _dryden_batch(fdata, idata, offset, self._z_u, self._s_lat, noise, dt, v, h, gusts,
                       counts, seen)
         self._kd.absorb(counts, seen)
         return gusts

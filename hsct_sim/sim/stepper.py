@@ -28,7 +28,7 @@ from ..vehicle.model_kernel import workspace
 from .fixed_step import STEP_FAILED, STEP_LIMITED, STEP_OUTSIDE, method_code, run_steps, step_row_layout, step_rows
 
 # What the compiled loop takes for turbulence when there is none.
-_NO_TURBULENCE = (KernelData(), 0) + KernelData().finish()
+_NO_TURBULENCE = KernelData().packed(0)
 
 
 class SimulationError(HsctSimError, RuntimeError):
@@ -174,7 +174,7 @@ class Stepper:
         limited input is noted as :meth:`applied` notes it; a non-finite input, a refused state or a
         non-finite result goes through :meth:`applied`/:meth:`evaluate`/:meth:`advance`, which name it."""
         model, n = self.model, self.x.shape[0]
-        kd, fdata, idata = model.kernel_data
+        kd, _, fdata, idata = model.kernel_data
         if self._one is None or self._one[1].shape[0] != n:
             layout = step_row_layout(idata)
             rows = np.zeros((n, layout[-1]))
@@ -229,7 +229,7 @@ class Stepper:
         the state is then at that step's start, for :meth:`evaluate`/:meth:`advance` to name the failure.
         """
         model, n = self.model, self.x.shape[0]
-        kd, fdata, idata = model.kernel_data
+        kd, _, fdata, idata = model.kernel_data
         u_steps = np.ascontiguousarray(u_steps, dtype=float)
         m = u_steps.shape[0]
         n_rec = -(-m // record_every)

@@ -284,8 +284,8 @@ class MassModel:
         :func:`mass_at`."""
         if getattr(self, "_packed", None) is None:
             kd = KernelData()
-            self._packed = (self.pack(kd),) + kd.finish()
-        offset, fdata, idata = self._packed
+            self._packed = kd.packed(self.pack(kd))
+        _, offset, fdata, idata = self._packed
         propellant = np.array(propellant_slug, dtype=float).reshape(-1)
         out = np.empty((propellant.size, MS_SIZE))
         _mass_batch(fdata, idata, offset, propellant, out)

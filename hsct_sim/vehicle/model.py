@@ -138,8 +138,8 @@ class AircraftModel:
         self.dispersion = np.zeros((1, K.D_SIZE))
 
     @property
-    def kernel_data(self) -> tuple:
-        """``(KernelData, fdata, idata)``: the model packed for the compiled kernels (built once)."""
+    def kernel_data(self):
+        """The model packed for the compiled kernels (a :class:`~hsct_sim.core.kernel_data.Packed`, built once)."""
         return self._kernel
 
     def disperse(self, mass=None, aero_multipliers=None, thrust_scale=None) -> None:
@@ -165,7 +165,7 @@ class AircraftModel:
         if any(len(v) != n for v in given):
             raise ValueError("every dispersion needs one entry per aircraft")
         self.dispersion = rows
-        self._kernel[2][K.MH_DISPERSED] = flags
+        self._kernel.idata[K.MH_DISPERSED] = flags
 
     @property
     def n_outputs(self) -> int:
@@ -234,7 +234,7 @@ class AircraftModel:
         if self.dispersion.shape[0] not in (1, n):
             raise ValueError(f"a batch of {self.dispersion.shape[0]} dispersed aircraft evaluated with {n} aircraft")
         u, wind, gust = _rows(u, n, u.shape[1]), _rows(wind_ned_fps, n, 3), _rows(gust_body_fps, n, 3)
-        kd, fdata, idata = self._kernel
+        kd, _, fdata, idata = self._kernel
         xdot, out = np.empty((n, self.n_states)), np.empty((n, len(self._output_names)))
         m_total, status = np.empty((n, 6, 6)), np.empty(n, dtype=np.int64)
         counts, seen = kd.scratch(n)

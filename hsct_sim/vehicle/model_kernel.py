@@ -33,7 +33,7 @@ from ..core.atmosphere import (
 )
 from ..core.compiled import part, serial_and_parallel
 from ..core.earth import j2_gravity_ned, radii_of_curvature
-from ..core.kernel_data import KernelData, layout
+from ..core.kernel_data import KernelData, Packed, layout
 from ..core.rigid_body import accelerations_one
 from .aero.coefficients import AI_ALPHA, AI_BETA, AI_H, AI_MACH, AI_P, AI_Q, AI_QBAR, AI_R, AI_THRUST, AI_VT, AI_WEIGHT
 from .aero.forces import MIN_SPEED_FPS, aero_forces_one
@@ -147,8 +147,9 @@ def output_names(model) -> tuple:
     return tuple(names)
 
 
-def pack_model(model) -> tuple:
-    """``(KernelData, fdata, idata)`` of an AircraftModel: every component's data, the header at idata[0]."""
+def pack_model(model) -> Packed:
+    """An AircraftModel packed (:class:`~hsct_sim.core.kernel_data.Packed`): every component's data, the
+    header (``MH_*``) at offset 0 of idata."""
     from ..core.earth import WGS84_A_FT, WGS84_E2, WGS84_GM_FT3S2, WGS84_J2
     kd = KernelData()
     header = kd.reserve(MODEL_HEADER)
@@ -183,7 +184,7 @@ def pack_model(model) -> tuple:
             MH_DISPERSED=0, MH_ENGINE_LIMITS=limits, MH_N_STATES=model.n_states, MH_N_SLOTS=kd.n_slots,
             MH_INPUT_LIMITS=kd.floats(list(model.input_min) + list(model.input_max) or [0.0]), MH_W_SIZE=at,
             **offsets)
-    return (kd,) + kd.finish()
+    return kd.packed(header)
 
 
 def workspace(idata, n_aircraft: int) -> np.ndarray:

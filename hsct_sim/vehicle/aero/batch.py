@@ -43,12 +43,11 @@ BATCH_SIGNATURE = ("void(float64[:], int64[:], int64, float64[:, :], float64[:, 
 
 
 def packed(model):
-    """``(KernelData, offset, fdata, idata)`` of an aerodynamic model alone, built once and kept on it."""
+    """An aerodynamic model alone, packed (:class:`~hsct_sim.core.kernel_data.Packed`), built once and kept on it."""
     pack = getattr(model, "_kernel_pack", None)
     if pack is None:
         kd = KernelData()
-        offset = model.pack(kd)
-        pack = model._kernel_pack = (kd, offset) + kd.finish()
+        pack = model._kernel_pack = kd.packed(model.pack(kd))
     return pack
 
 

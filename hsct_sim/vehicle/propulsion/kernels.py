@@ -324,14 +324,11 @@ _NO_COUNTS = (np.zeros((1, 1), dtype=np.int64), np.zeros((1, 1, 2)))
 
 
 def packed(engines):
-    """``(KernelData, offset, fdata, idata, (count, n_states, n_inputs))`` of an engine set alone, built once and
-    kept on it."""
+    """An engine set alone, packed (:class:`~hsct_sim.core.kernel_data.Packed`), built once and kept on it."""
     pack = getattr(engines, "_kernel_pack", None)
     if pack is None:
         kd = KernelData()
-        offset = engines.pack(kd)
-        sizes = (engines.count, len(engines.state_names), len(engines.input_names))
-        pack = engines._kernel_pack = (kd, offset) + kd.finish() + (sizes,)
+        pack = engines._kernel_pack = kd.packed(engines.pack(kd))
     return pack
 
 
@@ -351,7 +348,8 @@ def run_part(engines, part, states=None, inputs=None, h_ft=0.0, mach=0.0, tlimit
     Returns the outputs it computed with that leading shape: ``thrust`` (..., count) lbf, ``f_arc`` (..., 6),
     ``state_dot`` (..., n_states), ``plaf`` (..., count); all four for PART_EVALUATE.
     """
-    kd, offset, fdata, idata, (k, ns, ni) = packed(engines)
+    kd, offset, fdata, idata = packed(engines)
+    k, ns, ni = engines.count, len(engines.state_names), len(engines.input_names)
     with_air = part in (PART_EVALUATE, PART_THRUST)
     leading = [np.shape(a)[:-1] for a in (states, inputs, thrust) if a is not None]
     if with_air:

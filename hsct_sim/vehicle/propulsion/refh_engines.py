@@ -168,7 +168,7 @@ class Engines(PlaEngines):
     def thrust_limits_lbf(self, h_ft, mach, tlimit: bool):
         """(Tmax, Tmin) per engine, each with the shape of ``h_ft`` and ``mach`` broadcast, from the tables or
         the TLIMIT-off constants."""
-        kd, offset, fdata, idata, _ = packed(self)
+        kd, offset, fdata, idata = packed(self)
         h, m = np.broadcast_arrays(np.asarray(h_ft, dtype=float), np.asarray(mach, dtype=float))
         n = h.size
         limits = np.empty((n, 2))
