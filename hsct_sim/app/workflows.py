@@ -172,7 +172,7 @@ def _run_and_write(scenario, methods, out, rerun, progress, record_every) -> Run
 
 def run_report(th) -> dict:
     """A run's report of what it bent or could not do: clamped inputs, table excursions, warnings, stop."""
-    keys = ("inputs_clamped", "table_excursions", "table_lookups_clamped", "warnings", "stopped")
+    keys = ("inputs_clamped", "table_excursions", "table_lookups_outside", "warnings", "stopped")
     return {k: th.meta.get(k) for k in keys}
 
 

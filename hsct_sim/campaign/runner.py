@@ -31,6 +31,7 @@ import pyarrow.parquet as pq
 import yaml
 
 from ..core.config_io import InputWarning, parse_yaml
+from ..core.errors import HsctSimError
 from ..core.tables import DataFileError
 from .spec import CampaignSpec, changed_inputs, parse_campaign
 from .units import schema_with_units
@@ -43,7 +44,7 @@ RESULTS_NAME = "results.parquet"
 RAY_CONNECT_TIMEOUT_S = 5.0
 
 
-class CampaignError(RuntimeError):
+class CampaignError(HsctSimError, RuntimeError):
     """A campaign cannot start or finish as asked (another campaign in the folder, runs missing, ...)."""
 
 

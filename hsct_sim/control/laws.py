@@ -33,9 +33,10 @@ from pathlib import Path
 import numpy as np
 
 from ..core.config_io import parse_yaml
+from ..core.limits import clamp
 from ..core.units import DEG_PER_RAD
 from .maneuvers import InputSchedule, parse_maneuvers
-from .pitch_program import PitchProgram, clamp
+from .pitch_program import PitchProgram
 
 
 @dataclass

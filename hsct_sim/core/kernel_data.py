@@ -13,12 +13,13 @@ descriptor in ``idata`` (see :func:`stack_lookup`) and its breakpoints and
 values in ``fdata``.  Each stack axis gets a *slot*: the kernels count the
 lookups that fell outside the grid per slot and aircraft (``counts``) and the
 lowest and highest coordinate seen outside it (``seen``);
-:meth:`KernelData.absorb` hands those back to the stacks, which report them
-(:class:`hsct_sim.core.tables.TableExcursions`) as the NumPy lookups did.
+:meth:`KernelData.absorb` hands those to the caller's log
+(:class:`hsct_sim.core.lookup_log.LookupLog`), or to the stacks' own counters.
 """
 from __future__ import annotations
 
-import numba
+from typing import NamedTuple
+
 import numpy as np
 
 from .compiled import part
@@ -26,6 +27,33 @@ from .compiled import part
 # Stack descriptor layout in idata, from its offset o: then (breakpoint start, size) per axis.
 DESC_AXES, DESC_TABLES, DESC_CLAMP, DESC_VALUES, DESC_SLOT, DESC_FIRST_AXIS = range(6)
 MAX_AXES = 3
+
+
+class Packed(NamedTuple):
+    """A component packed for the kernels, the one shape of every packed component (model, aero model,
+    engine set, mass model, table stack, turbulence): its builder (the table stacks and their slots), the
+    offset of its header (``idata``) or descriptor, and the two arrays."""
+
+    kd: KernelData
+    offset: int
+    fdata: np.ndarray
+    idata: np.ndarray
+
+
+def layout(namespace: dict, prefix: str) -> tuple:
+    """The field names of a record whose offsets are the module constants ``<prefix>*`` (``<prefix>SIZE`` its
+    size), in offset order; the offsets must run 0, 1, ... without a gap or a repeat."""
+    fields = sorted((v, k) for k, v in namespace.items() if k.startswith(prefix) and k != prefix + "SIZE"
+                    and isinstance(v, int))
+    if [v for v, _ in fields] != list(range(len(fields))) or namespace.get(prefix + "SIZE", len(fields)) != len(fields):
+        raise ValueError(f"the {prefix}* offsets are not 0..n-1 with {prefix}SIZE = n: {fields}")
+    return tuple(k for _, k in fields)
+
+
+def _check_record(fields: tuple, values: dict) -> None:
+    missing, extra = [f for f in fields if f not in values], [k for k in values if k not in fields]
+    if missing or extra:
+        raise ValueError(f"a record of {', '.join(fields)}: missing {missing or 'none'}, unknown {extra or 'none'}")
 
 
 class KernelData:
@@ -54,6 +82,21 @@ class KernelData:
         """Fill in an int reserved earlier (a header written before the data it points to)."""
         self._i[offset] = int(value)
 
+    def reserve(self, fields: tuple) -> int:
+        """Room for an int record of ``fields`` (see :func:`layout`), to :meth:`fill` once its data are written."""
+        return self.ints([0] * len(fields))
+
+    def fill(self, offset: int, fields: tuple, **values) -> None:
+        """Write the int record reserved at ``offset`` by field name; refuse a missing or an extra field."""
+        _check_record(fields, values)
+        for i, name in enumerate(fields):
+            self._i[offset + i] = int(values[name])
+
+    def float_record(self, fields: tuple, **values) -> int:
+        """Append a float record by field name (refusing a missing or an extra field); return its offset."""
+        _check_record(fields, values)
+        return self.floats([float(values[name]) for name in fields])
+
     def table_stack(self, stack) -> int:
         """Store a :class:`~hsct_sim.core.tables.TableStack`; return its descriptor's offset in ``idata``."""
         n_axes = len(stack.breakpoints)
@@ -74,6 +117,10 @@ class KernelData:
         """The arrays the kernels take (at least one element each, so the signatures hold for empty data)."""
         return np.array(self._f or [0.0], dtype=float), np.array(self._i or [0], dtype=np.int64)
 
+    def packed(self, offset: int) -> Packed:
+        """This builder finished, as the :class:`Packed` of the component whose header is at ``offset``."""
+        return Packed(self, int(offset), *self.finish())
+
     def scratch(self, n_aircraft: int) -> tuple[np.ndarray, np.ndarray]:
         """Per-aircraft out-of-grid ``counts`` (n, slots) and ``seen`` (n, slots, 2) for one kernel call."""
         slots = max(self.n_slots, 1)
@@ -82,18 +129,24 @@ class KernelData:
             self._seen[..., 0], self._seen[..., 1] = np.inf, -np.inf
         return np.zeros((n_aircraft, slots), dtype=np.int64), self._seen.repeat(n_aircraft, axis=0)
 
-    def absorb(self, counts, seen) -> int:
-        """Hand the kernel's out-of-grid counts back to the stacks; return how many lookups went out."""
+    def absorb(self, counts, seen, log=None) -> int:
+        """Hand the kernel's out-of-grid counts to the caller's ``log`` (a
+        :class:`~hsct_sim.core.lookup_log.LookupLog`), or without one to the stacks' own lifetime counters;
+        return how many lookups went out."""
         total = int(counts.sum())
         if total:
             per_slot, lo, hi = counts.sum(axis=0), seen[..., 0].min(axis=0), seen[..., 1].max(axis=0)
             for stack, slot in self.stacks:
-                stack.note_outside(per_slot[slot:slot + len(stack.breakpoints)],
-                                   lo[slot:slot + len(stack.breakpoints)], hi[slot:slot + len(stack.breakpoints)])
+                axes = slice(slot, slot + len(stack.breakpoints))
+                if log is None:
+                    stack.note_outside(per_slot[axes], lo[axes], hi[axes])
+                else:
+                    log.note(stack, per_slot[axes], lo[axes], hi[axes])
         return total
 
 
-@numba.njit(cache=True, nogil=True, inline="always")
+@part("Tuple((int64, float64, int64))(float64[:], int64[:], int64, int64, float64, int64, int64, int64[:], "
+      "float64[:, :])", inline=True)
 def _locate(fdata, idata, o, d, x, slot, clamp, counts, seen):
     """Axis ``d``'s cell of coordinate ``x``: (index, fraction, number of breakpoints); counts it if outside."""
     start, size = idata[o + DESC_FIRST_AXIS + 2 * d], idata[o + DESC_FIRST_AXIS + 2 * d + 1]
@@ -111,8 +164,7 @@ def _locate(fdata, idata, o, d, x, slot, clamp, counts, seen):
     return i, t, size
 
 
-@part("void(float64[:], int64[:], int64, float64, float64, float64, float64[:], int64[:], float64[:, :])",
-        inline=True)
+@part("void(float64[:], int64[:], int64, float64, float64, float64, float64[:], int64[:], float64[:, :])")
 def stack_lookup(fdata, idata, o, x0, x1, x2, out, counts, seen):
     """Multilinear interpolation of the stack whose descriptor is at ``idata[o]``, at (x0, x1, x2)[:axes].
 

@@ -33,6 +33,7 @@ import sys
 import time
 from pathlib import Path
 
+from ..core.errors import HsctSimError
 from . import environment, shutdown
 
 shutdown.install_if_started(__name__)      # before the heavy imports (numpy too): a stop signal in start-up is a stop
@@ -73,7 +74,7 @@ PREFIXES = tuple(p for p, _, _ in _TRIM_PREFIXED) + ("trim.text_targets.",)
 _KNOWN = {p.name for p in PARAMETERS}
 
 
-class ControllerError(RuntimeError):
+class ControllerError(HsctSimError, RuntimeError):
     pass
 
 

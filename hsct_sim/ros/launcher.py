@@ -34,6 +34,7 @@ from pathlib import Path
 import yaml
 
 from ..core.config_io import config_dir, parse_yaml
+from ..core.errors import HsctSimError
 from ..core.tables import DataFileError
 from .environment import describe, ros_environment
 from .shutdown import STOP_SIGNALS, block_stop_signals
@@ -47,7 +48,7 @@ STOP_ORDER = ("controller", "recorder", "dynamics")
 NAMESPACE = "/hsct"
 
 
-class LaunchError(RuntimeError):
+class LaunchError(HsctSimError, RuntimeError):
     pass
 
 

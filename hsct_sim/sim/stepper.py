@@ -17,18 +17,21 @@ from __future__ import annotations
 import numpy as np
 
 from ..core import state as S
+from ..core.errors import HsctSimError
 from ..core.integrators import get_stepper
 from ..core.kernel_data import KernelData
-from ..core.tables import TableExcursions
+from ..core.limits import clamp
+from ..core.lookup_log import LookupLog
 from ..core.turbulence import DrydenTurbulence
 from ..vehicle.model import AircraftModel
-from .fixed_step import method_code, run_steps
+from ..vehicle.model_kernel import workspace
+from .fixed_step import STEP_FAILED, STEP_LIMITED, STEP_OUTSIDE, method_code, run_steps, step_row_layout, step_rows
 
 # What the compiled loop takes for turbulence when there is none.
-_NO_TURBULENCE = (KernelData(), 0) + KernelData().finish()
+_NO_TURBULENCE = KernelData().packed(0)
 
 
-class SimulationError(RuntimeError):
+class SimulationError(HsctSimError, RuntimeError):
     """A step failed (non-finite input or state, or the model refused the state); the state was not changed.
 
     ``t_s``, ``step`` and ``state`` (n, n_states) say where; ``partial`` is what was computed before
@@ -77,16 +80,18 @@ class Stepper:
         self.wind_ned_fps = wind_ned_fps
         self.turbulence = turbulence
         self.input_min, self.input_max = np.asarray(model.input_min, float), np.asarray(model.input_max, float)
-        self.excursions = TableExcursions(model.kernel_data[0])
+        self.excursions = LookupLog(model.kernel_data[0])     # this run's lookups outside the grids, its own
         self.clamped = {}            # input name -> [first t, last t, most commanded, count of steps]
         self.x = np.zeros((1, model.n_states))
         self.t0, self.k = 0.0, 0
         self._gust = None
+        self._one, self._x_next = None, None
 
     def reset(self, x, t0: float = 0.0) -> None:
         self.x = np.atleast_2d(np.array(x, dtype=float))
         self.t0, self.k = float(t0), 0
         self._gust = None
+        self._x_next = None
         self._check_finite(self.x, "state")
 
     @property
@@ -104,7 +109,7 @@ class Stepper:
         """The inputs the actuators apply for the commanded ``u_cmd`` (n, n_inputs): limited to their travel
         (geometry surface limits, engine input limits), as a real actuator stops at its end.  Each clamped
         input is noted in :attr:`clamped`."""
-        u = np.minimum(np.maximum(u_cmd, self.input_min), self.input_max)
+        u = clamp(u_cmd, self.input_min, self.input_max)
         if not (u == u_cmd).all():          # one test per step; a NaN command never compares equal, so lands here
             self._check_finite(u_cmd, "input")
             for i in np.flatnonzero(np.any(u != u_cmd, axis=0)):
@@ -119,7 +124,8 @@ class Stepper:
         """The model at the current state with applied inputs ``u`` (n, n_inputs) and this step's gust."""
         try:
             with np.errstate(all="ignore"):        # non-finite results are caught and named by advance
-                return self.model.evaluate(self.x, u, self.wind_ned_fps, self.gust, want_outputs=want_outputs)
+                return self.model.evaluate(self.x, u, self.wind_ned_fps, self.gust, want_outputs=want_outputs,
+                                           lookups=self.excursions)
         except SimulationError:
             raise
         except Exception as exc:                  # the model's own checks (altitude out of the atmosphere ...)
@@ -141,7 +147,7 @@ class Stepper:
                     names = [self.model.state_names[i] for i in np.flatnonzero(bad)]
                     raise self._failure(f"non-finite state ({', '.join(names)}) inside an integrator stage "
                                         f"at t = {tt:.4f} s", names)
-                return self.model.derivatives(xx, u, self.wind_ned_fps, gust)
+                return self.model.derivatives(xx, u, self.wind_ned_fps, gust, lookups=self.excursions)
             try:
                 with np.errstate(all="ignore"):
                     x_new = self._integrate(stage, self.t, self.x, self.dt_s)
@@ -161,6 +167,54 @@ class Stepper:
         self.k += 1
         self._gust = None
 
+    def step_now(self, u_cmd):
+        """The step with commanded inputs ``u_cmd`` (n, n_inputs) in one compiled call (fixed-step Euler or RK4,
+        :func:`hsct_sim.sim.fixed_step.step_rows`): the applied inputs, the evaluation at the step's start
+        and the state at its end.  Returns (applied inputs, Evaluation); :meth:`commit` takes the step.  A
+        limited input is noted as :meth:`applied` notes it; a non-finite input, a refused state or a
+        non-finite result goes through :meth:`applied`/:meth:`evaluate`/:meth:`advance`, which name it."""
+        model, n = self.model, self.x.shape[0]
+        kd, _, fdata, idata = model.kernel_data
+        if self._one is None or self._one[1].shape[0] != n:
+            layout = step_row_layout(idata)
+            rows = np.zeros((n, layout[-1]))
+            if self.wind_ned_fps is not None:
+                rows[:, layout[1]:layout[1] + 3] = self.wind_ned_fps
+            self._one = (step_rows.compiled(), rows, layout) + kd.scratch(n)
+        run, rows, (u_cmd_at, _, gust_at, u_at, xdot_at, x_new_at, out_at, m_at, _, _), counts, seen = self._one
+        rows[:, u_cmd_at:gust_at - 3] = u_cmd
+        gust = self.gust
+        if gust is not None:
+            rows[:, gust_at:gust_at + 3] = gust
+        flags = run(self.x, rows, fdata, idata, model.dispersion, method_code(self.method), self.dt_s, counts, seen)
+        if flags & STEP_OUTSIDE:
+            self.excursions.note_counts(counts, seen)
+            counts[...] = 0
+            seen[..., 0], seen[..., 1] = np.inf, -np.inf
+        if flags & STEP_FAILED:
+            u = self.applied(u_cmd)
+            self._x_next = None
+            return u, self.evaluate(u)
+        if flags & STEP_LIMITED:
+            self.applied(u_cmd)          # notes which inputs were limited; names a non-finite one
+        block = rows[:, u_at:m_at + 36].copy()         # the step's results, kept past the next call
+        n_st = self.x.shape[1]
+        self._x_next = block[:, x_new_at - u_at:x_new_at - u_at + n_st]
+        return (block[:, :xdot_at - u_at],
+                model.evaluation(block[:, xdot_at - u_at:x_new_at - u_at], block[:, m_at - u_at:].reshape(n, 6, 6),
+                                 block[:, out_at - u_at:m_at - u_at]))
+
+    def commit(self, u, ev) -> None:
+        """Take the step :meth:`step_now` computed (or, after a fall-back, :meth:`advance` it)."""
+        if self._x_next is None:
+            self.advance(u, ev)
+            return
+        self.excursions.mark(self.t)
+        self.x = self._x_next
+        self._x_next = None
+        self.k += 1
+        self._gust = None
+
     @property
     def compiled(self) -> bool:
         """Whether :meth:`advance_many` can take this stepper's steps (fixed-step Euler or RK4)."""
@@ -175,7 +229,7 @@ class Stepper:
         the state is then at that step's start, for :meth:`evaluate`/:meth:`advance` to name the failure.
         """
         model, n = self.model, self.x.shape[0]
-        kd, fdata, idata = model.kernel_data
+        kd, _, fdata, idata = model.kernel_data
         u_steps = np.ascontiguousarray(u_steps, dtype=float)
         m = u_steps.shape[0]
         n_rec = -(-m // record_every)
@@ -197,10 +251,11 @@ class Stepper:
             z_u, s_lat, noise, scale = np.zeros(n), np.zeros((n, 2, 2)), np.zeros((1, 1, 3)), np.ones(n)
         tcounts, tseen = tkd.scratch(n)
         x = np.array(self.x, dtype=float)
-        done = run_steps(x, u_steps, wind, noise, z_u, s_lat, scale, tf, ti, toffset, turb is not None, fdata, idata,
-                         model.dispersion, method_code(self.method), self.dt_s, record_every, rec_x, rec_out, counts,
-                         seen, tcounts, tseen, slot_steps, status)
-        kd.absorb(counts, seen)
+        done = run_steps(x, u_steps, wind, (fdata, idata, model.dispersion),
+                         (turb is not None, noise, z_u, s_lat, scale, tf, ti, toffset, tcounts, tseen),
+                         (method_code(self.method), self.dt_s, record_every), (rec_x, rec_out),
+                         (counts, seen, slot_steps), status, workspace(idata, n))
+        self.excursions.note_counts(counts, seen)
         tkd.absorb(tcounts, tseen)
         self.excursions.note_steps(kd, slot_steps, self.t, self.dt_s)
         self.x = x
@@ -309,14 +364,23 @@ class SimEngine:
         return np.zeros((1, 3)) if gust is None else gust
 
     def evaluation(self):
-        """Model evaluation (derivative and outputs) at the current step with the held inputs (cached)."""
+        """Model evaluation (derivative and outputs) at the current step with the held inputs (cached).
+
+        With a fixed-step integrator the step's end is computed in the same compiled call
+        (:meth:`Stepper.step_now`), for :meth:`step` to take."""
         if self._ev is None:
-            self._u_applied = self.stepper.applied(self.u[None, :])
-            self._ev = self.stepper.evaluate(self._u_applied)
+            if self.stepper.compiled:
+                self._u_applied, self._ev = self.stepper.step_now(self.u[None, :])
+            else:
+                self._u_applied = self.stepper.applied(self.u[None, :])
+                self._ev = self.stepper.evaluate(self._u_applied)
         return self._ev
 
     def step(self) -> None:
         """Advance one step with the held inputs; refuse (state unchanged) if it would not be finite."""
         ev = self.evaluation()
-        self.stepper.advance(self._u_applied, ev)
+        if self.stepper.compiled:
+            self.stepper.commit(self._u_applied, ev)
+        else:
+            self.stepper.advance(self._u_applied, ev)
         self._ev = None

@@ -44,10 +44,6 @@ from . import model_kernel as K
 from .mass import MS_SIZE, MassModel, MassProperties, mass_row
 from .vehicle import Vehicle
 
-# From this many aircraft a batch is evaluated on all cores: below it waking the threads costs more than
-# they save (measured with 87 aircraft, a linear model: 1.1 ms on one thread, 10 ms on two of a busy machine).
-_PARALLEL_FROM = 256
-
 
 @dataclass(frozen=True)
 class ModelOptions:
@@ -143,8 +139,8 @@ class AircraftModel:
         self.dispersion = np.zeros((1, K.D_SIZE))
 
     @property
-    def kernel_data(self) -> tuple:
-        """``(KernelData, fdata, idata)``: the model packed for the compiled kernels (built once)."""
+    def kernel_data(self):
+        """The model packed for the compiled kernels (a :class:`~hsct_sim.core.kernel_data.Packed`, built once)."""
         return self._kernel
 
     def disperse(self, mass=None, aero_multipliers=None, thrust_scale=None, sensors_bs_bl_wl_in=None) -> None:
@@ -177,7 +173,7 @@ class AircraftModel:
         if any(len(v) != n for v in given):
             raise ValueError("every dispersion needs one entry per aircraft")
         self.dispersion = rows
-        self._kernel[2][K.MH_DISPERSED] = flags
+        self._kernel.idata[K.MH_DISPERSED] = flags
 
     @property
     def n_outputs(self) -> int:
@@ -219,21 +215,25 @@ class AircraftModel:
         return states
 
     def table_out_of_range_counts(self) -> dict:
-        """Table lookups that fell outside their grids (and were clamped), per component table group."""
+        """Table lookups outside their grids made without a caller's log (see :meth:`evaluate`) since load, per
+        component table group (the tables' lifetime counters)."""
         counts = {f"aero.{k}": v for k, v in self.vehicle.aero.out_of_range_counts().items()}
         if self.engines:
             counts.update({f"engines.{k}": v for k, v in self.engines.out_of_range_counts().items()})
         return counts
 
-    def derivatives(self, x, u, wind_ned_fps=None, gust_body_fps=None) -> np.ndarray:
-        return self.evaluate(x, u, wind_ned_fps, gust_body_fps, want_outputs=False).xdot
+    def derivatives(self, x, u, wind_ned_fps=None, gust_body_fps=None, lookups=None) -> np.ndarray:
+        return self.evaluate(x, u, wind_ned_fps, gust_body_fps, want_outputs=False, lookups=lookups).xdot
 
-    def evaluate(self, x, u, wind_ned_fps=None, gust_body_fps=None, want_outputs: bool = True) -> Evaluation:
+    def evaluate(self, x, u, wind_ned_fps=None, gust_body_fps=None, want_outputs: bool = True,
+                 lookups=None) -> Evaluation:
         """State derivative (and outputs) for states x (n, n_states) and inputs u (n, n_inputs).
 
         ``wind_ned_fps``: steady wind, local NED axes (n, 3); ``gust_body_fps``:
         turbulence, body axes (n, 3) (report section 8.1).  One call of the compiled
         evaluation (:mod:`hsct_sim.vehicle.model_kernel`), aircraft in parallel for large batches.
+        ``lookups``: the caller's :class:`~hsct_sim.core.lookup_log.LookupLog` of table lookups outside
+        their grids (without one, the tables' own lifetime counters take them).
         """
         x = np.atleast_2d(np.asarray(x, dtype=float))
         u = np.atleast_2d(np.asarray(u, dtype=float))
@@ -242,19 +242,24 @@ class AircraftModel:
         if self.dispersion.shape[0] not in (1, n):
             raise ValueError(f"a batch of {self.dispersion.shape[0]} dispersed aircraft evaluated with {n} aircraft")
         u, wind, gust = _rows(u, n, u.shape[1]), _rows(wind_ned_fps, n, 3), _rows(gust_body_fps, n, 3)
-        kd, fdata, idata = self._kernel
+        kd, _, fdata, idata = self._kernel
         xdot, out = np.empty((n, self.n_states)), np.empty((n, len(self._output_names)))
         m_total, status = np.empty((n, 6, 6)), np.empty(n, dtype=np.int64)
         counts, seen = kd.scratch(n)
-        run = K.evaluate_batch if n >= _PARALLEL_FROM else K.evaluate_serial
+        run = K.evaluate_batch if n >= K.PARALLEL_FROM_AIRCRAFT else K.evaluate_serial
         outside = run(x, u, wind, gust, fdata, idata, self.dispersion, want_outputs, xdot, out, m_total, counts, seen,
-                      status)
+                      status, K.workspace(idata, n))
         if outside < 0:
             check_altitude(x[status != 0, S.H])
         if outside:
-            kd.absorb(counts, seen)
+            kd.absorb(counts, seen, lookups)
         if not want_outputs:
             return Evaluation(xdot, mass_matrix=m_total)
+        return self.evaluation(xdot, m_total, out)
+
+    def evaluation(self, xdot, m_total, out) -> Evaluation:
+        """The :class:`Evaluation` of a compiled evaluation's arrays (``out``: the kernel's output rows, copied
+        if columns are left out, else kept)."""
         if len(self._output_columns) < out.shape[1]:
             out = out[:, [j for j, _ in self._output_columns]]
         return Evaluation(xdot, None, m_total, out, self._output_keys)

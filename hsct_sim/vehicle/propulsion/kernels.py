@@ -79,8 +79,7 @@ def pla_forces(fdata, idata, o, thrust, f_arc):
             f_arc[i] = 0.0
 
 
-@part("void(float64[:], int64[:], int64, float64, float64, boolean, float64[:], int64[:], float64[:, :])",
-        inline=True)
+@part("void(float64[:], int64[:], int64, float64, float64, boolean, float64[:], int64[:], float64[:, :])")
 def refh_thrust_limits(fdata, idata, o, h_ft, mach, tlimit, limits, counts, seen):
     """(Tmax, Tmin) (lbf) into ``limits`` (2): the tables over (altitude, Mach) with TLIMIT, else the
     TLIMIT-off constants (section 4.4)."""
@@ -92,7 +91,7 @@ def refh_thrust_limits(fdata, idata, o, h_ft, mach, tlimit, limits, counts, seen
 
 
 @part("void(float64[:], int64[:], int64, float64[:], float64, float64, boolean, float64[:], int64[:], "
-        "float64[:, :])", inline=True)
+        "float64[:, :])")
 def refh_thrust(fdata, idata, o, states, h_ft, mach, tlimit, thrust, counts, seen):
     """Installed net thrust of each engine (lbf): T = Tmin + (Tmax - Tmin) (PLAf - PLAmin) / span (chapter 4)."""
     c = idata[o + ENG_FLOATS]
@@ -213,7 +212,7 @@ def rocket_reference_thrust(fdata, idata, o, states):
     return 0.0
 
 
-@part("void(float64[:], int64[:], int64, float64[:], float64, float64[:])", inline=True)
+@part("void(float64[:], int64[:], int64, float64[:], float64, float64[:])")
 def rocket_thrust(fdata, idata, o, states, h_ft, thrust):
     """Thrust magnitude (lbf), eq. [RK 4]: F_pref + (p_ref - p_a) A_e at the ambient pressure of ``h_ft``;
     zero with the motor off or burnt out."""
@@ -263,7 +262,7 @@ def rocket_filtered_pla(fdata, idata, o, states, plaf):
 
 
 @part("void(int64, float64[:], int64[:], int64, float64[:], float64, float64, boolean, float64[:], int64[:], "
-        "float64[:, :])", inline=True)
+        "float64[:, :])")
 def engines_thrust(kind, fdata, idata, o, states, h_ft, mach, tlimit, thrust, counts, seen):
     """Thrust of each engine (lbf) of one aircraft at altitude ``h_ft`` (ft) and Mach; ``tlimit``: TLIMIT."""
     if kind == ENGINES_REFH:
@@ -276,7 +275,7 @@ def engines_thrust(kind, fdata, idata, o, states, h_ft, mach, tlimit, thrust, co
         daveml_thrust(fdata, idata, o, states, h_ft, mach, thrust, counts, seen)
 
 
-@part("void(int64, float64[:], int64[:], int64, float64[:], float64[:], float64[:])", inline=True)
+@part("void(int64, float64[:], int64[:], int64, float64[:], float64[:], float64[:])")
 def engines_forces(kind, fdata, idata, o, thrust, states, f_arc):
     """Force and moment (6) about the ARC, body axes (lbf, ft-lbf), of the engines' thrusts (lbf)."""
     if kind == ENGINES_ROCKET:
@@ -288,7 +287,7 @@ def engines_forces(kind, fdata, idata, o, thrust, states, f_arc):
             f_arc[i] = 0.0
 
 
-@part("void(int64, float64[:], int64[:], int64, float64[:], float64[:], float64[:])", inline=True)
+@part("void(int64, float64[:], int64[:], int64, float64[:], float64[:], float64[:])")
 def engines_rates(kind, fdata, idata, o, states, inputs, state_dot):
     """d/dt of the engine states of one aircraft at its engine inputs."""
     if kind == ENGINES_REFH:
@@ -299,7 +298,7 @@ def engines_rates(kind, fdata, idata, o, states, inputs, state_dot):
         rocket_rates(fdata, idata, o, states, inputs, state_dot)
 
 
-@part("void(int64, float64[:], int64[:], int64, float64[:], float64[:])", inline=True)
+@part("void(int64, float64[:], int64[:], int64, float64[:], float64[:])")
 def engines_filtered_pla(kind, fdata, idata, o, states, plaf):
     """Each engine's filtered PLA (deg; the throttle or the motor's thrust command, %)."""
     if kind == ENGINES_REFH:
@@ -347,14 +346,11 @@ _NO_COUNTS = (np.zeros((1, 1), dtype=np.int64), np.zeros((1, 1, 2)))
 
 
 def packed(engines):
-    """``(KernelData, offset, fdata, idata, (count, n_states, n_inputs))`` of an engine set alone, built once and
-    kept on it."""
+    """An engine set alone, packed (:class:`~hsct_sim.core.kernel_data.Packed`), built once and kept on it."""
     pack = getattr(engines, "_kernel_pack", None)
     if pack is None:
         kd = KernelData()
-        offset = engines.pack(kd)
-        sizes = (engines.count, len(engines.state_names), len(engines.input_names))
-        pack = engines._kernel_pack = (kd, offset) + kd.finish() + (sizes,)
+        pack = engines._kernel_pack = kd.packed(engines.pack(kd))
     return pack
 
 
@@ -374,7 +370,8 @@ def run_part(engines, part, states=None, inputs=None, h_ft=0.0, mach=0.0, tlimit
     Returns the outputs it computed with that leading shape: ``thrust`` (..., count) lbf, ``f_arc`` (..., 6),
     ``state_dot`` (..., n_states), ``plaf`` (..., count); all four for PART_EVALUATE.
     """
-    kd, offset, fdata, idata, (k, ns, ni) = packed(engines)
+    kd, offset, fdata, idata = packed(engines)
+    k, ns, ni = engines.count, len(engines.state_names), len(engines.input_names)
     with_air = part in (PART_EVALUATE, PART_THRUST)
     leading = [np.shape(a)[:-1] for a in (states, inputs, thrust) if a is not None]
     if with_air:
