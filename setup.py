@@ -28,6 +28,8 @@ setup(
                       "mcap>=1.6,<2", "mcap-ros2-support>=0.5", "rerun-sdk==0.41.*"],
     extras_require={"test": ["pytest>=7", "pytest-xdist>=3", "rosbags>=0.10", "websockets>=12", "ruff>=0.6"],
                     "bench": ["jsbsim>=1.2"],
+                    # hsct_sim.gym: Gymnasium environments (one aircraft, and N stepped in one compiled call)
+                    "gym": ["gymnasium>=1.0"],
                     "foxglove": ["foxglove-sdk>=0.30,<0.31"],
                     # Monte Carlo and sweep campaigns (hsct_sim.campaign): Ray tasks, Parquet results, StateSpace export
                     "campaign": ["ray>=2.9", "pyarrow>=14", "control>=0.10"],

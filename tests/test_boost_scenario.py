@@ -11,7 +11,7 @@ import pytest
 import yaml
 
 from hsct_sim.analysis.gearing import default_gearing
-from hsct_sim.control.pitch_program import PitchProgram, PitchProgramError, PitchProgramFeedback
+from hsct_sim.control.pitch_program import PitchProgram, PitchProgramError, clamp
 from hsct_sim.core import state as S
 from hsct_sim.core.atmosphere import atmosphere
 from hsct_sim.core.config_io import config_dir
@@ -144,7 +144,8 @@ def test_scenario_elevator_is_the_vehicles_longitudinal_gearing():
 
 
 def test_ros_control_law_and_library_feedback_are_one_law():
-    """The controller node's ControlLaw and simulate's feedback give bit-identical commands (one definition)."""
+    """The controller node's law (from the files) and the pitch program's formula on the scenario's schedule
+    give bit-identical commands (one definition)."""
     from hsct_sim.control.laws import ControlLaw, load_maneuvers, load_pitch_program
     s = load_scenario("rocket_boost")
     m = s.model
@@ -152,17 +153,19 @@ def test_ros_control_law_and_library_feedback_are_one_law():
     assert prog == s.pitch_program
     law = ControlLaw(m.input_names, s.u0, load_maneuvers(s.source, m.input_names), m.input_min, m.input_max,
                      pitch_program=prog)
-    fb = PitchProgramFeedback(s.pitch_program, m)
     sched = s.schedule()
+    y0 = dict(altitude_ft=np.array([1000.0]), mach=np.array([0.5]), theta_rad=np.array([1.4]), q_rps=np.array([0.0]),
+              r_rps=np.array([0.0]), h_dot_fps=np.array([0.0]))
+    st = law.reset(0.0, y0, {n: np.array([v]) for n, v in zip(m.input_names, s.u0)})
     rng = np.random.default_rng(1)
     for k, t in enumerate(np.arange(0.0, 30.0, 0.37)):
         x = s.x0.copy()
         x[S.THETA] = np.radians(rng.uniform(30.0, 95.0))
         x[S.Q] = np.radians(rng.uniform(-20.0, 20.0))
-        state = dict(altitude_ft=1000.0, mach=0.5, theta_rad=float(x[S.THETA]), q_rps=float(x[S.Q]),
-                     r_rps=0.0, h_dot_fps=0.0)
-        u_ros = law.command(t, state)
-        u_lib = fb(t, x[None], np.asarray(sched(t))[None])[0]
+        y = dict(y0, theta_rad=np.array([x[S.THETA]]), q_rps=np.array([x[S.Q]]))
+        u_ros = law(t, y, st)[0]
+        u_lib = clamp(s.pitch_program.add_to(np.asarray(sched(t))[None], t, x[None, S.THETA], x[None, S.Q],
+                                              m.input_names), m.input_min, m.input_max)[0]
         assert np.array_equal(u_ros, u_lib), (t, u_ros, u_lib)
     assert np.any(u_ros[:4] != 0.0)
 
@@ -349,8 +352,8 @@ def test_a_batch_of_boosts_is_each_boost_alone():
     s = load_scenario("rocket_boost")
     x0 = np.repeat(s.x0[None], 2, axis=0)
     x0[1, S.VEL] *= 50.0 / 35.0                                           # off the rail at 50 m/s, not 35
-    batch = simulate(s.model, x0, s.schedule(), 25.0, s.dt_s, s.method, feedback=s.feedback())
-    one = simulate(s.model, x0[1], s.schedule(), 25.0, s.dt_s, s.method, feedback=s.feedback())
+    batch = simulate(s.model, x0, s.schedule(), 25.0, s.dt_s, s.method, controller=s.controller())
+    one = simulate(s.model, x0[1], s.schedule(), 25.0, s.dt_s, s.method, controller=s.controller())
     np.testing.assert_allclose(batch.states[:, 1], one.states[:, 0], rtol=1e-12, atol=1e-9)
     m = batch["mass_slug"]
     assert m[-1, 0] == m[-1, 1] < m[0, 0]                                  # both burnt out to the dry mass

@@ -134,12 +134,14 @@ def test_control_laws_hold_the_aircraft_near_trim_in_severe_turbulence():
     def run(loops, seconds=30.0):
         eng = SimEngine(sc)
         law = ControlLaw(m.input_names, sc.u0, [], m.input_min, m.input_max, loops)
-        h, mach = [], []
+        h, mach, st = [], [], None
         for _ in range(int(seconds / eng.dt_s)):
             o = {k: v[0] for k, v in eng.evaluation().outputs.items()}
             x = eng.x[0]
-            u = law.command(eng.t, dict(altitude_ft=x[6], mach=o["mach"], theta_rad=x[10], q_rps=x[4], r_rps=x[5],
-                                        h_dot_fps=o["h_dot_fps"]))
+            y = {k: np.array([v]) for k, v in dict(altitude_ft=x[6], mach=o["mach"], theta_rad=x[10], q_rps=x[4],
+                                                   r_rps=x[5], h_dot_fps=o["h_dot_fps"]).items()}
+            st = st if eng.k else law.reset(eng.t, y, {n: np.array([v]) for n, v in zip(m.input_names, sc.u0)})
+            u = law(eng.t, y, st)[0]
             assert np.all(u >= m.input_min) and np.all(u <= m.input_max)
             eng.set_inputs(np.arange(len(u)), u)
             eng.step()
@@ -158,9 +160,11 @@ def test_control_law_plays_the_scenario_maneuver(tmp_path):
     man = load_maneuvers(sc.source, sc.model.input_names)
     law = ControlLaw(sc.model.input_names, sc.u0, man, sc.model.input_min, sc.model.input_max)
     sched = InputSchedule(sc.model.input_names, sc.u0, sc.maneuvers)
-    state = dict(altitude_ft=20000.0, mach=1.0, theta_rad=0.0, q_rps=0.0, r_rps=0.0, h_dot_fps=0.0)
+    y = {k: np.array([v]) for k, v in dict(altitude_ft=20000.0, mach=1.0, theta_rad=0.0, q_rps=0.0, r_rps=0.0,
+                                           h_dot_fps=0.0).items()}
+    st = law.reset(0.0, y, {})
     for t in np.arange(0.0, 4.0, 0.025):
-        assert np.array_equal(law.command(t, state), sched(t))
+        assert np.array_equal(law(t, y, st)[0], sched(t))
     bad = tmp_path / "bad.yaml"
     bad.write_text("maneuvers:\n  - {inputs: [AILERON], kind: step, start_s: 1.0, amplitude_deg: 1.0}\n")
     with pytest.raises(ValueError, match="unknown input 'AILERON'"):

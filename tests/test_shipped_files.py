@@ -79,7 +79,7 @@ def test_vehicle_evaluates_at_rest_in_the_air(path):
 def test_scenario_flies_a_few_steps(path):
     sc = load_scenario(path)
     th = simulate(sc.model, sc.x0, sc.schedule(), 5 * sc.dt_s, sc.dt_s, sc.method, sc.wind_ned_fps,
-                  feedback=sc.feedback())
+                  controller=sc.controller(), sensor_names=sc.sensor_names)
     assert th.states.shape[0] == 6 and np.all(np.isfinite(th.states))
 
 
@@ -105,10 +105,11 @@ def test_ros_config_parses_and_its_controller_commands(path):
     program = load_pitch_program(CONFIG / maneuver_file, names) if maneuver_file else None
     law = ControlLaw(names, np.array(sc.u0, float), maneuvers, sc.model.input_min, sc.model.input_max,
                      Loops.from_params({k[len("loops."):]: v for k, v in ctl.items() if k.startswith("loops.")}), program)
-    state = {"altitude_ft": float(sc.x0[S.H]), "mach": 1.0, "theta_rad": float(sc.x0[S.THETA]), "q_rps": 0.0,
-             "r_rps": 0.0, "h_dot_fps": 0.0}
-    law.engage(0.0, state)
-    assert np.all(np.isfinite(law.command(0.0, state)))
+    y = {k: np.array([v]) for k, v in {"altitude_ft": float(sc.x0[S.H]), "mach": 1.0,
+                                         "theta_rad": float(sc.x0[S.THETA]), "q_rps": 0.0, "r_rps": 0.0,
+                                         "h_dot_fps": 0.0}.items()}
+    st = law.reset(0.0, y, {})
+    assert np.all(np.isfinite(law(0.0, y, st)))
     assert "out_dir" in data["/hsct/recorder"]["ros__parameters"]
 
 

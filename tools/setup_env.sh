@@ -33,8 +33,8 @@ PY="$VENV/bin/python"
 PIP=("$PY" -m pip --disable-pip-version-check)
 
 if [ "$ROS" = 1 ]; then
-  say "installing hsct_sim (editable) with test, bench, campaign and ros extras"
-  "${PIP[@]}" install -q -e "$REPO[test,bench,campaign,ros]"
+  say "installing hsct_sim (editable) with test, bench, campaign, gym and ros extras"
+  "${PIP[@]}" install -q -e "$REPO[test,bench,campaign,gym,ros]"
   say "installing the build tools of the interface packages"
   "${PIP[@]}" install -q -r "$REPO/hsct_msgs_py/build-requirements.txt"
 
@@ -74,8 +74,8 @@ rclpy.shutdown(context=ctx)
 print("[setup_env] rclpy, hsct_msgs and tf2_msgs work")
 PYCHECK
 else
-  say "installing hsct_sim (editable) with test, bench and campaign extras"
-  "${PIP[@]}" install -q -e "$REPO[test,bench,campaign]"
+  say "installing hsct_sim (editable) with test, bench, campaign and gym extras"
+  "${PIP[@]}" install -q -e "$REPO[test,bench,campaign,gym]"
 fi
 # The physics kernels compile once per machine and version of the source: here, once, rather than in
 # every node process a launch or the tests start together (minutes when they all compile at once).

@@ -11,6 +11,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from ..control.interface import LawError
 from ..recording import record_time_history
 from ..recording.reader import read_log
 from ..recording.rerun_export import log_to_rrd
@@ -31,7 +32,7 @@ class RunReport:
 
 
 def run_and_report(scenario_name: str, out_dir, methods=None, rerun: str | None = None,
-                   progress=None, record_every: int = 1) -> RunReport:
+                   progress=None, record_every: int = 1, controller=None) -> RunReport:
     """Simulate with each integrator in ``methods`` (default: the scenario's own); return the summary.
 
     Every run is also logged: an MCAP bag per integrator (what the nodes would have published,
@@ -41,17 +42,21 @@ def run_and_report(scenario_name: str, out_dir, methods=None, rerun: str | None 
     live viewer.  A run that fails or is interrupted (Ctrl-C) keeps what it computed up to then: it is
     written like a whole run, and the report says where and why it stopped.  ``progress`` (optional): a
     callable method -> the ``progress`` callback of :func:`hsct_sim.sim.simulation.simulate`;
-    ``record_every``: keep every n-th step only (a long run's memory).
+    ``record_every``: keep every n-th step only (a long run's memory); ``controller``: (law
+    "package.module:Factory", its parameters) flown instead of the scenario's own.
     """
     scenario = load_scenario(scenario_name)
+    if controller is not None:
+        scenario.law, scenario.pitch_program = controller, None
+    law = scenario.controller()                  # a law that cannot be made is an error before any run
     methods = methods or (scenario.method,)
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     runs, stopped, interrupted = {}, None, False
     for m in methods:
         try:
-            runs[m] = run_scenario(scenario, m, progress(m) if progress else None, record_every)
-        except (SimulationError, SimulationInterrupted) as exc:
+            runs[m] = run_scenario(scenario, m, progress(m) if progress else None, record_every, law)
+        except (SimulationError, SimulationInterrupted, LawError) as exc:
             stopped, interrupted = f"{m}: {exc}", isinstance(exc, SimulationInterrupted)
             if len(exc.partial.time_s):
                 runs[m] = exc.partial

@@ -109,74 +109,95 @@ def load_maneuvers(path, input_names) -> list:
     return parse_maneuvers(data.get("maneuvers") if isinstance(data, dict) else data, input_names, str(path))
 
 
+_SIGNALS = ("altitude_ft", "mach", "theta_rad", "q_rps", "r_rps", "h_dot_fps")
+_STATES = ("t_engage_s", "t_last_s", "h_ref_ft", "mach_ref", "theta_ref0_deg", "r_lowpass_dps", "h_int_fts",
+           "mach_int_s")
+
+
 @dataclass
 class ControlLaw:
+    """The example law as a :class:`~hsct_sim.control.interface.Controller` (batched over aircraft).
+
+    ``u_base`` None: the inputs held at engagement (``reset``'s u), as the controller node takes the trim's.
+    Its states: the engagement time and references, the yaw washout's low-pass, the two integrals, and the
+    base inputs (``u_base_<input>``).
+    """
+
     input_names: tuple
-    u_base: np.ndarray
+    u_base: np.ndarray | None
     maneuvers: list
     input_min: np.ndarray
     input_max: np.ndarray
     loops: Loops = field(default_factory=Loops)
     pitch_program: PitchProgram | None = None
+    name: str = "hsct_sim.control.laws:example_law"
 
     def __post_init__(self):
         self.input_names = tuple(self.input_names)
         self.loops.check_inputs(self.input_names)
-        self.schedule = InputSchedule(self.input_names, self.u_base, self.maneuvers)
+        self.schedule = InputSchedule(self.input_names, np.zeros(len(self.input_names)), self.maneuvers)
         self._idx = {n: i for i, n in enumerate(self.input_names)}
-        self.t_engage = None
-        self._t_last = None
-        self._r_washout_state = 0.0
-        self._h_int = 0.0
-        self._m_int = 0.0
-        self.h_ref = self.mach_ref = self.theta_ref0 = None
+        self.signals = _SIGNALS
+        self.inputs = self.input_names
+        self.state_names = _STATES + tuple(f"u_base_{n}" for n in self.input_names)
 
     def _i(self, names):
         return [self._idx[n] for n in names if n in self._idx]
 
-    def engage(self, t: float, state: dict) -> None:
-        """Start the maneuver clock and take the loop references from the current state."""
-        self.t_engage = t
-        self._t_last = t
-        self.h_ref = state["altitude_ft"]
-        self.mach_ref = state["mach"]
-        self.theta_ref0 = state["theta_rad"] * DEG_PER_RAD
-        self._r_washout_state = state["r_rps"] * DEG_PER_RAD
-        self._h_int = self._m_int = 0.0
+    def reset(self, t_s: float, y: dict, u: dict) -> dict:
+        """Start the maneuver clock and take the loop references from the signals at engagement."""
+        n = np.asarray(y["altitude_ft"]).shape[0]
+        one = np.ones(n)
+        state = {"t_engage_s": t_s * one, "t_last_s": t_s * one, "h_ref_ft": np.array(y["altitude_ft"], float),
+                 "mach_ref": np.array(y["mach"], float), "theta_ref0_deg": np.asarray(y["theta_rad"]) * DEG_PER_RAD,
+                 "r_lowpass_dps": np.asarray(y["r_rps"]) * DEG_PER_RAD, "h_int_fts": 0.0 * one, "mach_int_s": 0.0 * one}
+        for i, name in enumerate(self.input_names):
+            state[f"u_base_{name}"] = (np.array(u[name], float) if self.u_base is None
+                                       else float(self.u_base[i]) * one)
+        return state
 
-    def command(self, t: float, state: dict) -> np.ndarray:
-        """Inputs (model order, each in its unit: deg, % for TAU) for simulation time t and the state
-        (FlightState fields)."""
-        if self.t_engage is None:
-            self.engage(t, state)
-        dt = max(0.0, t - self._t_last)
-        self._t_last = t
-        u = self.schedule(t - self.t_engage)
+    def __call__(self, t_s: float, y: dict, state: dict) -> np.ndarray:
+        """Inputs (n, n_inputs; model order, each in its unit: deg, % for TAU) for time t and the signals."""
+        dt = np.maximum(0.0, t_s - state["t_last_s"])
+        state["t_last_s"][...] = t_s
+        base = np.column_stack([state[f"u_base_{name}"] for name in self.input_names])
+        u = base + self.schedule(t_s - float(state["t_engage_s"][0]))
         lp = self.loops
         elev = self._i(["DELEV"])
         stab = self._i(["DSTAB"])
-        d_elev = 0.0
+        d_elev = np.zeros(u.shape[0])
         if lp.pitch_damper:
-            d_elev += lp.kq_deg_per_dps * state["q_rps"] * DEG_PER_RAD
+            d_elev += lp.kq_deg_per_dps * np.asarray(y["q_rps"]) * DEG_PER_RAD
         if lp.altitude_hold:
-            err_h = self.h_ref - state["altitude_ft"]
-            self._h_int += err_h * dt
-            theta_ref = self.theta_ref0 + lp.kh_deg_per_ft * err_h - lp.khdot_deg_per_fps * state["h_dot_fps"]
-            d_elev += (lp.ktheta_deg_per_deg * (state["theta_rad"] * DEG_PER_RAD - theta_ref)
-                       - lp.kih_deg_per_fts * self._h_int)
-        if d_elev:
-            u[elev] += d_elev
-            u[stab] += lp.stab_gearing * d_elev
+            err_h = state["h_ref_ft"] - y["altitude_ft"]
+            state["h_int_fts"] += err_h * dt
+            theta_ref = state["theta_ref0_deg"] + lp.kh_deg_per_ft * err_h - lp.khdot_deg_per_fps * y["h_dot_fps"]
+            d_elev += (lp.ktheta_deg_per_deg * (np.asarray(y["theta_rad"]) * DEG_PER_RAD - theta_ref)
+                       - lp.kih_deg_per_fts * state["h_int_fts"])
+        if lp.pitch_damper or lp.altitude_hold:
+            u[:, elev] += d_elev[:, None]
+            u[:, stab] += lp.stab_gearing * d_elev[:, None]
         if lp.yaw_damper:
-            r = state["r_rps"] * DEG_PER_RAD
+            r = np.asarray(y["r_rps"]) * DEG_PER_RAD
             # first-order washout: r_hp = r - r_lp, r_lp' = (r - r_lp) / tau (exact step for held r)
-            a = math.exp(-dt / lp.yaw_washout_s) if lp.yaw_washout_s > 0 else 0.0
-            self._r_washout_state = a * self._r_washout_state + (1 - a) * r
-            u[self._i(["DRUD1", "DRUD2", "DRUD3"])] += lp.kr_deg_per_dps * (r - self._r_washout_state)
+            a = np.exp(-dt / lp.yaw_washout_s) if lp.yaw_washout_s > 0 else 0.0 * dt
+            state["r_lowpass_dps"][...] = a * state["r_lowpass_dps"] + (1 - a) * r
+            u[:, self._i(["DRUD1", "DRUD2", "DRUD3"])] += (lp.kr_deg_per_dps * (r - state["r_lowpass_dps"]))[:, None]
         if lp.mach_hold:
-            err_m = self.mach_ref - state["mach"]
-            self._m_int += err_m * dt
-            u[self._i(["PLA1", "PLA2", "PLA3", "PLA4"])] += lp.kp_pla_per_mach * err_m + lp.ki_pla_per_mach_s * self._m_int
+            err_m = state["mach_ref"] - y["mach"]
+            state["mach_int_s"] += err_m * dt
+            u[:, self._i(["PLA1", "PLA2", "PLA3", "PLA4"])] += (lp.kp_pla_per_mach * err_m
+                                                                + lp.ki_pla_per_mach_s * state["mach_int_s"])[:, None]
         if self.pitch_program is not None:
-            u = self.pitch_program.add_to(u, t - self.t_engage, state["theta_rad"], state["q_rps"], self.input_names)
+            u = self.pitch_program.add_to(u, t_s - float(state["t_engage_s"][0]), y["theta_rad"], y["q_rps"],
+                                          self.input_names)
         return clamp(u, self.input_min, self.input_max)
+
+
+def example_law(setup, maneuver_file: str = "", **loops) -> ControlLaw:
+    """The example law for a vehicle's :class:`~hsct_sim.control.interface.LawSetup`: the maneuvers and pitch
+    program of ``maneuver_file`` (a scenario or maneuver file; "" none) plus the :class:`Loops` switched on and
+    tuned by name in ``loops`` (``pitch_damper=True, kq_deg_per_dps=1.5``), on the inputs held at engagement."""
+    names = setup.input_names
+    return ControlLaw(names, None, load_maneuvers(maneuver_file, names), setup.input_min, setup.input_max,
+                      Loops.from_params(loops), load_pitch_program(maneuver_file, names))

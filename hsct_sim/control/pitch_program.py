@@ -1,9 +1,8 @@
 """Pitch program: a scheduled pitch attitude flown by a pitch-attitude loop on the elevator (no ROS import).
 
 The one definition of the law, used by the library's scenario runner
-(:func:`hsct_sim.app.workflows.run_scenario`, through :func:`hsct_sim.sim.simulation.simulate`'s
-``feedback``) and by the ROS controller node (:mod:`hsct_sim.control.laws`),
-so both fly the same numbers::
+(:func:`hsct_sim.sim.scenario.run_scenario`) and by the ROS controller node, both through the example law
+of :mod:`hsct_sim.control.laws` (a law of :mod:`hsct_sim.control.interface`), so both fly the same numbers::
 
     theta_cmd(t) = piecewise-linear table (time_s, theta_deg), held beyond its ends
     delta_e      = K_theta (theta - theta_cmd) + K_q q        deg; theta in deg, q in deg/s
@@ -36,7 +35,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..core import state as S
 from ..core.units import DEG_PER_RAD
 
 _KEYS = {"time_s", "theta_deg", "k_theta_deg_per_deg", "k_q_deg_per_dps", "elevator", "elevator_limit_deg",
@@ -120,20 +118,3 @@ class PitchProgram:
 def clamp(u, u_min, u_max):
     """Inputs clamped to the vehicle's limits (what the controller node sends; the node rejects beyond them)."""
     return np.minimum(np.maximum(u, u_min), u_max)
-
-
-class PitchProgramFeedback:
-    """``simulate``'s feedback for a scenario flown with a pitch program: u = clamp(u_open(t) + elevator(x)).
-
-    The states are those at the start of each step, as the controller node sees them in lockstep.
-    """
-
-    def __init__(self, program: PitchProgram, model):
-        self.program = program
-        self.input_names = tuple(model.input_names)
-        self.u_min, self.u_max = np.asarray(model.input_min, float), np.asarray(model.input_max, float)
-
-    def __call__(self, t, x, u):
-        x = np.atleast_2d(x)
-        u = self.program.add_to(u, t, x[:, S.THETA], x[:, S.Q], self.input_names)
-        return clamp(u, self.u_min, self.u_max)

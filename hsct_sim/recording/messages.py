@@ -15,6 +15,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..core import state as S
+from ..core.signals import FLIGHT_STATE_SIGNALS  # noqa: F401  (the readers import it from here)
+from ..core.signals import RIGID_INDEX as _RIGID_INDEX
 from ..core.units import FT_M, IN_M, SLUG_KG
 from . import rep103
 from . import topics as T
@@ -65,19 +67,6 @@ def _stamp_columns(ns):
     return {"header.stamp.sec": (ns // NS_PER_S).astype(np.int32), "header.stamp.nanosec": (ns % NS_PER_S).astype(np.uint32)}
 
 
-# FlightState field <- TimeHistory signal (a rigid-body state or a model output): the one mapping, used by
-# the node's messages (hsct_sim.ros.conversion), the library bag (below) and the reader (reader.py).
-FLIGHT_STATE_SIGNALS = {
-    "latitude_rad": "lat", "longitude_rad": "lon", "altitude_ft": "h",
-    "v_north_fps": "v_north_fps", "v_east_fps": "v_east_fps", "v_down_fps": "v_down_fps",
-    "v_east_earth_fps": "v_east_rel_fps", "h_dot_fps": "h_dot_fps",
-    "u_fps": "u", "v_fps": "v", "w_fps": "w", "p_rps": "p", "q_rps": "q", "r_rps": "r",
-    "phi_rad": "phi", "theta_rad": "theta", "psi_rad": "psi",
-    "vt_fps": "vt_fps", "mach": "mach", "qbar_psf": "qbar_psf", "alpha_rad": "alpha_rad", "beta_rad": "beta_rad",
-    "vt_dot_fps2": "vt_dot_fps2", "alpha_dot_rps": "alpha_dot_rps", "beta_dot_rps": "beta_dot_rps",
-    "gamma_h_rad": "gamma_h_rad", "gamma_v_rad": "gamma_v_rad",
-}
-_RIGID_INDEX = {name: i for i, name in enumerate(S.RIGID_NAMES)}
 
 
 def _surface_field(input_name: str) -> str:

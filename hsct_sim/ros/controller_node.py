@@ -4,11 +4,16 @@
 2. trims through the ``trim`` service and applies the trim (``trim.option``), or, with
    ``trim.option: none``, resets the simulation to its initial condition; the trimmed or initial
    inputs are its base;
-3. on every ``state`` message, publishes ``controls/surfaces`` and ``controls/throttle`` stamped with
-   that state's time (or, for a vehicle whose inputs are not those messages' fields, e.g. the rocket's
-   fins and TAU, one ``controls/named`` NamedInputs with every input): base + scripted maneuvers
+3. for every step, once its ``state`` and ``accelerometers`` are in (the outputs for t, measured with the
+   inputs held from the step before: the sampling contract of :mod:`hsct_sim.control.interface`), calls
+   the law and publishes ``controls/surfaces`` and ``controls/throttle`` stamped with that time (or, for
+   a vehicle whose inputs are not those messages' fields, e.g. the rocket's fins and TAU, one
+   ``controls/named`` NamedInputs with every input; the inputs the law does not command are held at the
+   base).  The law is ``law`` (any law of the interface, ``package.module:Factory`` with its
+   ``law_params.<name>``), or by default the example law: base + scripted maneuvers
    (``maneuver_file``) + the loops enabled under ``loops.*`` + the file's ``pitch_program`` if it has
-   one (see :mod:`hsct_sim.control.laws`);
+   one (see :mod:`hsct_sim.control.laws`).  A law that fails (raises, NaN, wrong shape) stops the node
+   with its name, the time and the step (exit 4);
 4. exits cleanly ``exit_after_s`` simulation seconds after it engaged (0: runs until stopped).
 
 Parameters (``config/ros/*.yaml``, section ``/hsct/controller``)::
@@ -22,6 +27,8 @@ Parameters (``config/ros/*.yaml``, section ``/hsct/controller``)::
                          has both); relative paths from the current folder, then from the hsct_sim
                          config folder                                        ("")
   loops.<name>           loop switches and gains (pitch_damper, yaw_damper, altitude_hold, mach_hold, ...)
+  law                    a law "package.module:Factory" (or "path/file.py:Factory"); "": the example law  ("")
+  law_params.<name>      the law's parameters (numbers, booleans, text)
   exit_after_s           simulation s after engaging to exit; 0: never       (0)
   service_timeout_s      wall s to wait for the dynamics node's services     (30)
 """
@@ -39,12 +46,14 @@ if __name__ == "__main__":
 environment.apply_defaults()
 
 import numpy as np  # noqa: E402
-from hsct_msgs.msg import FlightState, NamedInputs, SurfaceCommand, ThrottleCommand, VehicleInfo  # noqa: E402
+from hsct_msgs.msg import Accelerometers, FlightState, NamedInputs, SurfaceCommand, ThrottleCommand, VehicleInfo  # noqa: E402
 from hsct_msgs.srv import Reset, Trim  # noqa: E402
 from rclpy.executors import SingleThreadedExecutor  # noqa: E402
 
+from ..control.interface import LawError, LawRunner, LawSetup, load_law  # noqa: E402
 from ..control.laws import ControlLaw, Loops, load_maneuvers, load_pitch_program  # noqa: E402
 from ..core.config_io import config_dir  # noqa: E402
+from ..core.signals import FLIGHT_STATE_SIGNALS, measured_signals  # noqa: E402
 from ..recording.messages import named_commands  # noqa: E402
 from . import conversion as messages  # noqa: E402
 from .config import PREFIXED, ParameterSpec  # noqa: E402
@@ -59,13 +68,15 @@ PARAMETERS = (
     ParameterSpec("trim.time_limit_s", "double", 0.0, "trim wall-time limit, s; 0: the library's", 0, _INF),
     ParameterSpec("maneuver_file", "string", "", "YAML with maneuvers: and/or pitch_program: (a scenario file has "
                   "both); relative to the current folder, then to the hsct_sim config folder"),
+    ParameterSpec("law", "string", "", "a control law 'package.module:Factory' (hsct_sim.control.interface); "
+                  "'': the example law (maneuver_file, loops.*)"),
     ParameterSpec("exit_after_s", "double", 0.0, "simulation s after engaging to exit; 0: never", 0, _INF),
     ParameterSpec("service_timeout_s", "double", 30.0, "wall s to wait for the dynamics node's services", 0, _INF),
 ) + tuple(ParameterSpec(f"loops.{name}", "bool" if isinstance(value, bool) else "double", value,
                         f"example control law: {name.replace('_', ' ')}")
           for name, value in ((f, getattr(Loops(), f)) for f in Loops.__dataclass_fields__))
 _TRIM_PREFIXED = tuple(p for p in PREFIXED if p[0].startswith("trim."))
-PREFIXES = tuple(p for p, _, _ in _TRIM_PREFIXED) + ("trim.text_targets.",)
+PREFIXES = tuple(p for p, _, _ in _TRIM_PREFIXED) + ("trim.text_targets.", "law_params.")
 _KNOWN = {p.name for p in PARAMETERS}
 
 
@@ -93,6 +104,8 @@ class ControllerNode(ConfiguredNode):
                 raise ControllerError(f"unknown parameter {key!r}; known: {', '.join(sorted(_KNOWN))}, "
                                       f"{', '.join(p + '<name>' for p in PREFIXES)}")
         self.declare(PARAMETERS, _TRIM_PREFIXED + (("trim.text_targets.", "string", "a text trim target"),))
+        self.law_spec = str(self.params.get("law", "") or "")
+        self.law_params = {k[len("law_params."):]: v for k, v in self.params.items() if k.startswith("law_params.")}
         self.loops = Loops.from_params({k[6:]: v for k, v in self.params.items() if k.startswith("loops.")})
         self.option = str(self.params.get("trim.option", "none") or "none")
         self.exit_after_s = float(self.params.get("exit_after_s", 0.0))
@@ -100,12 +113,17 @@ class ControllerNode(ConfiguredNode):
         self.maneuver_file = resolve_path(str(self.params.get("maneuver_file", "")))
         self.info = None
         self.law = None
+        self.runner = None
+        self.failure = None
+        self._accel = {}                # stamp (ns) -> Accelerometers message, until its state comes
+        self._pending = {}              # stamp (ns) -> FlightState message, until its accelerometers come
         self.done = False
         self.commands_sent = 0
         self._early_state = None
         self._epoch = 0                 # engage only on states of this epoch or later
         self.create_subscription(VehicleInfo, "vehicle_info", self._on_info, LATCHED_QOS)
         self.create_subscription(FlightState, "state", self._on_state, STREAM_QOS)
+        self.create_subscription(Accelerometers, "accelerometers", self._on_accel, STREAM_QOS)
         self.pub_surfaces = self.create_publisher(SurfaceCommand, "controls/surfaces", COMMAND_QOS)
         self.pub_throttle = self.create_publisher(ThrottleCommand, "controls/throttle", COMMAND_QOS)
         self.pub_named = self.create_publisher(NamedInputs, "controls/named", COMMAND_QOS)
@@ -177,12 +195,23 @@ class ControllerNode(ConfiguredNode):
             self._epoch = res.epoch
             base = np.asarray(res.inputs, float)
         self._maneuvers = maneuvers
-        self._base = base
-        self.get_logger().info(
-            f"engaging: {len(maneuvers)} maneuver(s) from {self.maneuver_file or '(none)'}; loops: "
-            + (", ".join([n for n in ("pitch_damper", "yaw_damper", "altitude_hold", "mach_hold") if getattr(self.loops, n)]
-                         + (["pitch_program"] if self._pitch_program is not None else [])) or "none")
-            + f"; commands on {'controls/named' if self._named else 'controls/surfaces and controls/throttle'}")
+        self._base = np.asarray(base, float)
+        setup = LawSetup(tuple(measured_signals(info.sensor_names)), names, ("deg",) * len(names),
+                         np.asarray(info.input_min_deg, float), np.asarray(info.input_max_deg, float), float(info.dt_s),
+                         tuple(info.sensor_names))
+        if self.law_spec:
+            law = load_law(self.law_spec, setup, self.law_params)
+            what = f"law {self.law_spec} {self.law_params or ''}"
+        else:
+            law = ControlLaw(names, self._base, maneuvers, setup.input_min, setup.input_max, self.loops,
+                             self._pitch_program)
+            what = (f"{len(maneuvers)} maneuver(s) from {self.maneuver_file or '(none)'}; loops: "
+                    + (", ".join([n for n in ("pitch_damper", "yaw_damper", "altitude_hold", "mach_hold")
+                                  if getattr(self.loops, n)]
+                                 + (["pitch_program"] if self._pitch_program is not None else [])) or "none"))
+        self.runner = LawRunner(law, setup)
+        self.get_logger().info(f"engaging: {what}; commands on "
+                               f"{'controls/named' if self._named else 'controls/surfaces and controls/throttle'}")
         early, self._early_state = self._early_state, None
         if early is not None:
             self._on_state(early)
@@ -191,13 +220,34 @@ class ControllerNode(ConfiguredNode):
     def _on_info(self, msg):
         self.info = msg
 
+    def _on_accel(self, msg):
+        key = _stamp_ns(msg.header.stamp)
+        state = self._pending.pop(key, None)
+        if state is None:
+            self._accel[key] = msg
+            if len(self._accel) > 64:                       # an accelerometer stream with no state: keep the newest
+                self._accel.pop(next(iter(self._accel)))
+        else:
+            self._command(state, msg)
+
     def _on_state(self, msg):
         if self.done:
             return
-        if not hasattr(self, "_base"):          # still starting: keep the newest, look at it once engaged
+        if self.runner is None:                 # still starting: keep the newest, look at it once engaged
             self._early_state = msg
             return
         if msg.epoch < self._epoch:
+            return
+        key = _stamp_ns(msg.header.stamp)
+        accel = self._accel.pop(key, None)
+        if accel is None:
+            self._pending = {key: msg}           # the accelerometers of this step are on their way
+        else:
+            self._command(msg, accel)
+
+    def _command(self, msg, accel):
+        """Call the law on one step's measured signals and publish its command stamped with the step's time."""
+        if self.done:
             return
         t = msg.sim_time_s
         if self.law is not None and self.exit_after_s and t - self.t_engage >= self.exit_after_s - 1e-9:
@@ -206,26 +256,32 @@ class ControllerNode(ConfiguredNode):
             return
         if msg.paused:
             return
-        if self.law is None:
-            info = self.info
-            self.law = ControlLaw(tuple(info.input_names), np.array(self._base, float), self._maneuvers,
-                                  np.asarray(info.input_min_deg, float), np.asarray(info.input_max_deg, float),
-                                  self.loops, self._pitch_program)
-            self.t_engage = t
-            self.get_logger().info(f"engaged at t = {t:.3f} s")
-        state = {f: getattr(msg, f) for f in ("altitude_ft", "mach", "theta_rad", "q_rps", "r_rps", "h_dot_fps")}
-        if not all(math.isfinite(v) for v in state.values()):
-            self.get_logger().error(f"non-finite state at t = {t:.3f} s; not commanding")
+        y = signals_of(msg, accel)
+        bad = [k for k in self.runner.signals if not math.isfinite(y[k][0])]
+        if bad:
+            self.get_logger().error(f"non-finite {', '.join(bad)} at t = {t:.3f} s; not commanding")
             return
-        u = self.law.command(t, state)
+        base = self._base[None, :]
+        try:
+            if self.law is None:
+                self.law = self.runner.law
+                self.runner.reset(t, y, base)
+                self.t_engage = t
+                self.get_logger().info(f"engaged at t = {t:.3f} s")
+            u = self.runner.command(t, int(msg.step), y, base)[0]
+        except LawError as exc:
+            self.failure = str(exc)
+            self.done = True
+            self.get_logger().error(f"{exc}: no further commands")
+            return
+        names = self.runner.setup.input_names
         if self._named:
-            self.pub_named.publish(messages.named_inputs(t, self.law.input_names, u))
+            self.pub_named.publish(messages.named_inputs(t, names, u))
         else:
-            by_name = dict(zip(self.law.input_names, u))
+            by_name = dict(zip(names, u))
             self.pub_surfaces.publish(messages.surface_command(t, by_name))
             self.pub_throttle.publish(messages.throttle_command(t, by_name))
         self.commands_sent += 1
-
 
     # ---- life cycle --------------------------------------------------------------------------------
     def run(self, signals) -> int:
@@ -236,15 +292,32 @@ class ControllerNode(ConfiguredNode):
         except ControllerError as exc:
             print(f"hsct_sim controller node: {exc}", file=sys.stderr, flush=True)
             return 3
-        except (ValueError, KeyError) as exc:          # a maneuver file or loop that does not fit the vehicle
+        except (ValueError, KeyError, LawError) as exc:    # a maneuver file, loop or law that does not fit the vehicle
             print(f"hsct_sim controller node: configuration error: {exc}", file=sys.stderr, flush=True)
             return 2
         shutdown.spin_until_stopped(self._exec, signals.event, lambda: self.done)
+        if self.failure:
+            print(f"hsct_sim controller node: {self.failure}", file=sys.stderr, flush=True)
+            return 4
         return 0
 
     def close(self):
         self._exec.shutdown()
         self.destroy_node()
+
+
+def _stamp_ns(stamp) -> int:
+    return int(stamp.sec) * 1_000_000_000 + int(stamp.nanosec)
+
+
+def signals_of(state: FlightState, accel: Accelerometers) -> dict:
+    """A law's signals {name: (1,)} from one step's FlightState and Accelerometers (hsct_sim.core.signals)."""
+    y = {f: np.array([getattr(state, f)]) for f in FLIGHT_STATE_SIGNALS}
+    for axis in "xyz":
+        y[f"n{axis}_g"] = np.array([getattr(accel.cg, f"n{axis}_g")])
+        for sensor in accel.sensors:
+            y[f"n{axis}_{sensor.name}_g"] = np.array([getattr(sensor, f"n{axis}_g")])
+    return y
 
 
 def main(argv=None) -> int:

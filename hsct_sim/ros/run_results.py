@@ -99,8 +99,11 @@ def write_results(recorder_params: dict) -> str:
     written.append(csv)
     runs = {"ros": th}
     if sc is not None and compare:
+        from ..control.laws import example_law
         from ..sim.scenario import run_scenario
-        lib = run_scenario(sc)
+        # The law the launched controller flies (the scenario's maneuvers and program, or its controller:),
+        # under the same sampling contract: the library's run equals the nodes' in states and outputs.
+        lib = run_scenario(sc, controller=sc.controller() if sc.law else example_law(sc.law_setup(), sc.source))
         n = min(len(lib.time_s), len(th.time_s))
         if n and np.allclose(lib.time_s[:n], th.time_s[:n]):
             d = np.abs(lib.states[:n, 0] - th.states[:n, 0])

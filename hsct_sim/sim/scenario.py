@@ -10,8 +10,14 @@ deg for surfaces and power levers, % for a rocket's thrust command TAU);
 in degrees).  A maneuver's ``amplitude`` (or ``amplitude_deg``) is likewise in
 its inputs' unit.  ``pitch_program`` (optional) flies a pitch-attitude schedule
 with a loop on the elevator, :mod:`hsct_sim.control.pitch_program`; ``hsct-sim run``
-closes that loop (``Scenario.feedback``), the ROS controller node reads the same
+closes that loop (``Scenario.controller``: the example law of :mod:`hsct_sim.control.laws`
+with the scenario's maneuvers and program), the ROS controller node reads the same
 section from its ``maneuver_file``.  See ``config/scenarios/rocket_boost.yaml``.
+``controller`` (optional) names any law of :mod:`hsct_sim.control.interface` instead::
+
+    controller:
+      law: hsct_sim.control.attitude_hold:AttitudeHold     # package.module:Factory (or path/file.py:Factory)
+      params: {kq_deg_per_dps: 1.0}
 """
 from __future__ import annotations
 
@@ -19,8 +25,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..control.interface import LawSetup, load_law
+from ..control.laws import ControlLaw
 from ..control.maneuvers import InputSchedule, check_timing, parse_maneuvers
-from ..control.pitch_program import PitchProgram, PitchProgramError, PitchProgramFeedback
+from ..control.pitch_program import PitchProgram, PitchProgramError
 from ..core.config_io import beside, check_keys, config_file, load_yaml, number, require
 from ..core.initial_conditions import full_state, rigid_state
 from ..core.tables import DataFileError
@@ -31,7 +39,8 @@ from ..vehicle.vehicle import Vehicle, load_vehicle
 from .simulation import TimeHistory, simulate
 
 _TOP = {"name", "description", "provenance", "vehicle", "mass", "flags", "initial_state", "controls_deg", "controls",
-        "sensors", "maneuvers", "integration", "turbulence", "wind_ned_fps", "pitch_program", "notes"}
+        "sensors", "maneuvers", "integration", "turbulence", "wind_ned_fps", "pitch_program", "controller",
+        "notes"}
 _IC = {"u_fps", "v_fps", "w_fps", "p_rps", "q_rps", "r_rps", "h_ft", "lat_deg", "lon_deg",
        "phi_deg", "theta_deg", "psi_deg", "velocity_axes", "velocity_reference", "rates_reference"}
 _INTEGRATION = {"method", "rate_hz", "duration_s"}
@@ -56,13 +65,26 @@ class Scenario:
     source: str = ""
     raw: dict = field(default_factory=dict)
     pitch_program: PitchProgram | None = None
+    law: tuple | None = None             # (law "package.module:Factory", its parameters) of ``controller:``
 
     def schedule(self) -> InputSchedule:
         return InputSchedule(self.model.input_names, self.u0, self.maneuvers)
 
-    def feedback(self):
-        """The closed loop of the scenario for :func:`hsct_sim.sim.simulation.simulate` (None: open loop)."""
-        return PitchProgramFeedback(self.pitch_program, self.model) if self.pitch_program is not None else None
+    def law_setup(self) -> LawSetup:
+        return LawSetup.of(self.model, self.dt_s, self.sensor_names)
+
+    def controller(self, law=None, params=None):
+        """The law closing the scenario's loop for :func:`hsct_sim.sim.simulation.simulate` (None: open loop):
+        ``law`` ("package.module:Factory", with ``params``) if given, else the ``controller:`` section's, else
+        the pitch program (with the maneuvers) as the example law, else none."""
+        if law is not None or self.law is not None:
+            spec, given = (law, params) if law is not None else self.law
+            return load_law(spec, self.law_setup(), given)
+        if self.pitch_program is None:
+            return None
+        m = self.model
+        return ControlLaw(m.input_names, self.u0, self.maneuvers, m.input_min, m.input_max,
+                          pitch_program=self.pitch_program)
 
 
 def load_scenario(name_or_path) -> Scenario:
@@ -109,6 +131,17 @@ def load_scenario(name_or_path) -> Scenario:
         except PitchProgramError as exc:
             raise DataFileError(src, "pitch_program", str(exc).removeprefix(f"{src}: ")) from None
 
+    law = None
+    if data.get("controller") is not None:
+        ctl = data["controller"]
+        check_keys(ctl, {"law", "params", "description"}, src, "controller")
+        if program is not None:
+            raise DataFileError(src, "controller", "give a controller or a pitch_program, not both")
+        params = ctl.get("params") or {}
+        if not isinstance(ctl.get("law"), str) or not isinstance(params, dict):
+            raise DataFileError(src, "controller", "needs law: 'package.module:Factory' and params: a mapping")
+        law = (ctl["law"], dict(params))
+
     integ = data.get("integration") or {}
     check_keys(integ, _INTEGRATION, src, "integration")
     rate = number(integ, "rate_hz", src, "integration", 40.0)
@@ -132,12 +165,15 @@ def load_scenario(name_or_path) -> Scenario:
                     maneuvers, str(integ.get("method", "euler")), 1.0 / rate,
                     duration,
                     flag(f, "dryden", src, "flags", False), int(turb.get("seed", 0)), wind, tuple(names), src, data,
-                    program)
+                    program, law)
 
 
-def run_scenario(scenario: Scenario, method: str | None = None, progress=None, record_every: int = 1) -> TimeHistory:
-    """Simulate a scenario (``progress``, ``record_every``: see :func:`hsct_sim.sim.simulation.simulate`)."""
+def run_scenario(scenario: Scenario, method: str | None = None, progress=None, record_every: int = 1,
+                 controller=None) -> TimeHistory:
+    """Simulate a scenario (``progress``, ``record_every``: see :func:`hsct_sim.sim.simulation.simulate`) with its
+    own law (:meth:`Scenario.controller`) or ``controller`` (a law object)."""
     turbulence = DrydenTurbulence(seed=scenario.turbulence_seed) if scenario.dryden else None
     return simulate(scenario.model, scenario.x0, scenario.schedule(), scenario.duration_s, scenario.dt_s,
                     method or scenario.method, scenario.wind_ned_fps, turbulence, record_every=record_every,
-                    feedback=scenario.feedback(), progress=progress)
+                    controller=scenario.controller() if controller is None else controller, progress=progress,
+                    sensor_names=scenario.sensor_names)

@@ -7,11 +7,15 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..control.interface import CompiledLaw, LawError, LawRunner, LawSetup
 from ..core.config_io import InputWarning
+from ..core.signals import measured_signals
 from ..core.tables import excursion_lines
 from ..core.units import shown, si_name, unit_of_name
 from ..vehicle.model import AircraftModel
-from .stepper import SimulationError, Stepper
+from .closed_loop import closed_loop_kernel
+from .fixed_step import PARALLEL_FROM, method_code
+from .stepper import _NO_TURBULENCE, SimulationError, Stepper
 
 __all__ = ["SimulationError", "SimulationInterrupted", "TimeHistory", "simulate"]
 
@@ -76,18 +80,23 @@ class TimeHistory:
 
 
 def simulate(model: AircraftModel, x0, inputs, t_final_s: float, dt_s: float, method: str = "euler",
-             wind_ned_fps=None, turbulence=None, record_every: int = 1, feedback=None,
-             progress=None) -> TimeHistory:
+             wind_ned_fps=None, turbulence=None, record_every: int = 1, controller=None,
+             progress=None, sensor_names=()) -> TimeHistory:
     """Integrate from x0 (n_states,) or (n, n_states) over [0, t_final_s] at fixed step dt_s.
 
     ``inputs`` is a callable t -> u (n_inputs,) or (n, n_inputs) (see
     :class:`hsct_sim.control.maneuvers.InputSchedule`), held constant over each step.
     ``turbulence`` (a :class:`hsct_sim.core.turbulence.DrydenTurbulence`) adds
     body-axis gusts sampled once per step (the report's DRYDEN flag).
-    ``feedback`` (optional) closes a loop: a callable (t, x (n, n_states), u
-    (n, n_inputs)) -> u that turns the scheduled inputs into those applied over
-    the step from the state at its start, as a controller node does in lockstep
-    (e.g. :class:`hsct_sim.control.pitch_program.PitchProgramFeedback`).
+    ``controller`` (optional) closes a loop: a control law of
+    :mod:`hsct_sim.control.interface` (Python, or a :class:`CompiledLaw`, run inside
+    the compiled loop) commanding its inputs from the signals it measures, under
+    that module's sampling contract (at step k: x_k and the outputs with the inputs
+    held from step k-1; the recorded outputs are those it saw); the inputs it does
+    not command follow ``inputs``.  ``sensor_names`` name the model's sensors in
+    its signals (``ny_pilot_g``).  A law that raises, returns a non-finite value or
+    the wrong shape stops the run with :class:`LawError` (time, step, the law's
+    name) and ``.partial``, as a failing step does.
     The commanded inputs are limited to the actuators' travel (the model's
     ``input_min``/``input_max``); ``inputs`` holds what was applied,
     ``commanded_inputs`` what was commanded, and each clamped input is warned.
@@ -119,28 +128,34 @@ def simulate(model: AircraftModel, x0, inputs, t_final_s: float, dt_s: float, me
     def history(stopped=None):
         return _history(model, stepper, rec, clamped_before, stopped)
     try:
-        # A schedule known ahead (InputSchedule.over) runs in compiled calls; any other callable is called at
-        # each step, when the step starts, as before.
-        if feedback is None and stepper.compiled and hasattr(inputs, "over"):
+        # A schedule known ahead (InputSchedule.over) runs in compiled calls, and so does a compiled law; any other
+        # callable or law is called at each step, when the step starts.
+        loop = None if controller is None else _Loop(model, stepper, controller, inputs, dt_s, sensor_names)
+        if controller is None and stepper.compiled and hasattr(inputs, "over"):
             _compiled_steps(stepper, inputs, n_steps, record_every, progress, every, rec)
+        elif loop is not None and loop.compiled:
+            loop.compiled_steps(n_steps, record_every, rec)
         for k in range(stepper.k, n_steps + 1):
             t, x = stepper.t, stepper.x
             u_cmd = np.broadcast_to(np.asarray(inputs(t), dtype=float), (n, model.n_inputs))
-            if feedback is not None:
-                u_cmd = np.broadcast_to(np.asarray(feedback(t, x, u_cmd), dtype=float), (n, model.n_inputs))
-            u = stepper.applied(u_cmd)
             record = k % record_every == 0
-            ev = stepper.evaluate(u, want_outputs=record)
+            if loop is not None:
+                u_cmd, measured = loop.command(t, k, u_cmd)
+            u = stepper.applied(u_cmd)
+            ev = stepper.evaluate(u, want_outputs=record and loop is None)
             if record:
+                outputs = (ev if loop is None else measured).outputs
                 for lst, v in zip(rec, ([t], x[None].copy(), u[None].copy(), u_cmd[None].copy(),
-                                        {name: value[None] for name, value in ev.outputs.items()})):
+                                        {name: value[None] for name, value in outputs.items()})):
                     lst.append(v)
             if k == n_steps:
                 break
             stepper.advance(u, ev)
+            if loop is not None:
+                loop.u_held = u
             if progress is not None and k % every == 0:
                 progress(k, n_steps)
-    except SimulationError as exc:
+    except (SimulationError, LawError) as exc:
         exc.partial = history(str(exc))
         raise
     except KeyboardInterrupt:
@@ -194,6 +209,101 @@ def _compiled_steps(stepper, inputs, n_steps, record_every, progress, every, rec
             return
         if progress is not None:
             progress(k - 1, n_steps)
+
+
+class _Loop:
+    """A law closing the loop of :func:`simulate` (the sampling contract of :mod:`hsct_sim.control.interface`)."""
+
+    def __init__(self, model, stepper, law, inputs, dt_s, sensor_names):
+        self.model, self.stepper, self.inputs = model, stepper, inputs
+        self.runner = LawRunner(law, LawSetup.of(model, dt_s, sensor_names))
+        self.sources = measured_signals(sensor_names)
+        self.u_held = None             # the inputs held before the step: at the start, the schedule's, limited
+        self.compiled = isinstance(law, CompiledLaw) and stepper.compiled
+
+    def measure(self, outputs) -> dict:
+        """The law's signals {name: (n,)} at the stepper's state from the outputs {name: (n,)}."""
+        x = self.stepper.x
+        return {s: (x[:, src] if isinstance(src, int) else outputs[src])
+                for s, src in ((s, self.sources[s]) for s in self.runner.signals)}
+
+    def start(self, u_sched):
+        if self.u_held is None:
+            self.u_held = np.minimum(np.maximum(u_sched, self.stepper.input_min), self.stepper.input_max)
+
+    def command(self, t, k, u_sched):
+        """(commanded inputs (n, n_inputs), the evaluation the law measured) for step k at time t."""
+        self.start(u_sched)
+        measured = self.stepper.evaluate(self.u_held, want_outputs=True)
+        y = self.measure(measured.outputs)
+        if self.runner.state is None:
+            self.runner.reset(t, y, self.u_held)
+        return self.runner.command(t, k, y, u_sched), measured
+
+    def compiled_steps(self, n_steps, record_every, rec) -> None:
+        """The run's steps in compiled calls (:mod:`hsct_sim.sim.closed_loop`) until one would fail."""
+        stepper, model, law = self.stepper, self.model, self.runner.law
+        n = stepper.x.shape[0]
+        times = stepper.t0 + stepper.dt_s * np.arange(n_steps)
+        u_sched = self.inputs.over(times) if hasattr(self.inputs, "over") else \
+            np.array([np.broadcast_to(self.inputs(t), (n, model.n_inputs)) for t in times])
+        u_sched = np.ascontiguousarray(np.broadcast_to(u_sched[:, None, :] if u_sched.ndim == 2 else u_sched,
+                                                       (n_steps, n, model.n_inputs)))
+        self.start(u_sched[0])
+        engage = self.runner.state is None           # the law's init runs inside, on the first step's signals
+        state = self.runner.state or {s: np.zeros(n) for s in self.runner.state_names}
+        lstate = np.ascontiguousarray(np.column_stack([state[s] for s in self.runner.state_names])
+                                      if self.runner.state_names else np.zeros((n, 0)))
+        y_src = np.array([src if isinstance(src, int) else model.n_states + _output_column(model, src)
+                          for src in (self.sources[s] for s in self.runner.signals)], dtype=np.int64)
+        kd, fdata, idata = model.kernel_data
+        n_rec = -(-n_steps // record_every)
+        rec_x, rec_out = np.empty((n_rec, n, model.n_states)), np.empty((n_rec, n, model.n_outputs))
+        rec_u, rec_cmd = np.empty((n_rec, n, model.n_inputs)), np.empty((n_rec, n, model.n_inputs))
+        counts, seen = kd.scratch(n)
+        wind = np.zeros((n, 3))
+        if stepper.wind_ned_fps is not None:
+            wind[...] = stepper.wind_ned_fps
+        turb = stepper.turbulence
+        if turb is not None:
+            tkd, toffset, tf, ti = turb.kernel_data
+            z_u, s_lat = turb.state_arrays()
+            noise = turb.draw_noise(n_steps)
+            scale = np.ones(n) if getattr(turb, "gust_scale", None) is None else turb.gust_scale
+        else:
+            tkd, toffset, tf, ti = _NO_TURBULENCE
+            z_u, s_lat, noise, scale = np.zeros(n), np.zeros((n, 2, 2)), np.zeros((1, 1, 3)), np.ones(n)
+        tcounts, tseen = tkd.scratch(n)
+        x = np.array(stepper.x, dtype=float)
+        u_held = np.array(self.u_held, dtype=float)
+        status = np.zeros(n, dtype=np.int64)
+        kernel = closed_loop_kernel(law.init, law.step, n >= PARALLEL_FROM)
+        done = kernel(x, u_held, u_sched, engage, stepper.k, stepper.t0, stepper.dt_s, y_src, self.runner.index,
+                      law.param_rows(n), lstate, stepper.input_min, stepper.input_max, wind, noise, z_u, s_lat, scale,
+                      tf, ti, toffset, turb is not None, fdata, idata, model.dispersion, method_code(stepper.method),
+                      record_every, rec_x, rec_out, rec_u, rec_cmd, counts, seen, tcounts, tseen, status)
+        kd.absorb(counts, seen)
+        tkd.absorb(tcounts, tseen)
+        for j, s in enumerate(self.runner.state_names):
+            state[s] = lstate[:, j].copy()
+        self.runner.state = None if engage and done == 0 else state
+        stepper.x, stepper.k, stepper._gust = x, stepper.k + done, None
+        self.u_held = u_held
+        n_rec = -(-done // record_every)
+        recorded = np.arange(0, done, record_every)
+        for lst, v in zip(rec, (times[recorded], rec_x[:n_rec], rec_u[:n_rec], rec_cmd[:n_rec],
+                                model.output_dict(rec_out[:n_rec]))):
+            lst.append(v)
+        for i in np.flatnonzero(np.any(rec_u[:n_rec] != rec_cmd[:n_rec], axis=(0, 1))):
+            hit = np.flatnonzero(np.any(rec_u[:n_rec, :, i] != rec_cmd[:n_rec, :, i], axis=1))
+            worst = rec_cmd[:n_rec, :, i].flat[np.argmax(np.abs(rec_cmd[:n_rec, :, i] - rec_u[:n_rec, :, i]))]
+            stepper.clamped[model.input_names[i]] = [float(times[recorded][hit[0]]), float(times[recorded][hit[-1]]),
+                                                     float(worst), len(hit) * record_every]
+
+
+def _output_column(model, name) -> int:
+    columns = model.output_dict(np.arange(model.n_outputs, dtype=float)[None, :])
+    return int(columns[name][0])
 
 
 def _history(model, stepper, rec, clamped_before, stopped) -> TimeHistory:

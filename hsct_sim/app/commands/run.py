@@ -22,6 +22,11 @@ def add_arguments(parser) -> None:
     parser.add_argument("--from-campaign", metavar="RESULT",
                         help="re-run one run of a Monte Carlo campaign exactly (its folder or results.parquet)")
     parser.add_argument("--index", type=int, help="with --from-campaign: the run's index")
+    parser.add_argument("--controller", metavar="MODULE:FACTORY",
+                        help="fly this control law (hsct_sim.control.interface), e.g. "
+                             "hsct_sim.control.attitude_hold:AttitudeHold, instead of the scenario's own")
+    parser.add_argument("--param", action="append", default=[], metavar="K=V",
+                        help="a parameter of --controller (repeat; values read as YAML: 1.5, true, [1, 2])")
     parser.add_argument("--foxglove", nargs="?", type=int, const=8765, default=None, metavar="PORT",
                         help="then stream the run's bag to Foxglove in real time (ws://HOST:PORT, default 8765)")
     parser.add_argument("--foxglove-host", default="127.0.0.1",
@@ -47,6 +52,18 @@ class ProgressBar:
         self.stream.flush()
 
 
+def law_params(pairs) -> dict:
+    """``--param k=v`` pairs as a law's parameters (each value read as YAML)."""
+    import yaml
+    out = {}
+    for pair in pairs:
+        key, sep, value = pair.partition("=")
+        if not sep or not key:
+            raise ValueError(f"--param takes K=V, got {pair!r}")
+        out[key.strip()] = yaml.safe_load(value)
+    return out
+
+
 def run(args) -> int:
     if args.from_campaign is not None:
         from ...campaign.single_run import rerun_text
@@ -58,7 +75,8 @@ def run(args) -> int:
         raise ValueError(f"--record-every must be at least 1, got {args.record_every}")
     report = run_and_report(args.scenario, args.out, tuple(args.method) if args.method else None, args.rerun,
                             progress=(lambda m: ProgressBar(f"run {m}")) if show else None,
-                            record_every=args.record_every)
+                            record_every=args.record_every,
+                            controller=(args.controller, law_params(args.param)) if args.controller else None)
     if report.stopped and show:
         sys.stderr.write("\n")
     print(report.text)

@@ -1,0 +1,228 @@
+"""The controller interface: a control law written once flies in the library, batches, campaigns, Gymnasium
+and the ROS controller node (no ROS import).
+
+A law is made by a factory from the vehicle's :class:`LawSetup` (the signals it can read, the input names,
+units and limits, the step) and its own parameters::
+
+    law = Factory(setup, **params)              # "package.module:Factory" names it everywhere (load_law)
+
+and is an object of the :class:`Controller` protocol:
+
+* ``law.name``, ``law.signals`` (the names of ``y`` it reads), ``law.inputs`` (the inputs it commands, by
+  name; the others are held at what the runner holds), ``law.state_names`` (its internal states:
+  integrators, filters, washouts, references);
+* ``state = law.reset(t_s, y, u)``: its states at engagement, ``{name: (n,)}`` arrays, from time t (s), the
+  signals y and the inputs held then u (``{input name: (n,)}``, each in its unit);
+* ``cmd = law(t_s, y, state)``: the commands (n, len(law.inputs)) in each input's unit (deg; % for a rocket's
+  TAU), updating ``state`` in place.  ``y`` is ``{signal name: (n,)}`` (leading axis: aircraft).
+
+The sampling contract, the same for every runner (``simulate``, batches, campaigns, Gymnasium, the ROS
+controller node in lockstep): at step k (t_k = t0 + k dt) the law sees the state x_k and the outputs
+computed at x_k with the inputs held before the step, u_{k-1} (at k = 0 the inputs held at the start):
+what a sensor measures at t_k, and what the dynamics node publishes for t_k before its command arrives.
+The law's command, limited to the actuators' travel, is u_k, held over [t_k, t_k + dt).  A closed-loop run
+records, at each step, x_k, those outputs (what the law saw) and u_k.
+
+Signals (:mod:`hsct_sim.core.signals`): the FlightState fields (``altitude_ft``, ``theta_rad``, ``q_rps``,
+``mach``, ``alpha_rad``, ...; body axes FRD, Euler angles of FRD from NED) and the accelerometers in g
+(``nz_g`` at the CG, up +, includes 1 g; ``ny_pilot_g`` at a named sensor, right +).
+
+A law may instead be a :class:`CompiledLaw`: numba functions ``init(t, y, u, params, state)`` and
+``step(t, y, params, state, cmd)`` on one aircraft's arrays (y in ``signals`` order, u and cmd in
+``inputs`` order, ``params`` and ``state`` float arrays); ``simulate`` then runs it inside the compiled
+fixed-step loop, and everywhere else it is a Controller like any other.
+"""
+from __future__ import annotations
+
+import importlib
+import importlib.util
+from dataclasses import dataclass, field
+from typing import Protocol, runtime_checkable
+
+import numpy as np
+
+from ..core.signals import measured_signals
+
+
+class LawError(ValueError):
+    """A control law failed or broke the interface; ``t_s``, ``step`` and ``law`` say where and which."""
+
+    def __init__(self, message: str, t_s: float = float("nan"), step: int = -1, law: str = ""):
+        super().__init__(message)
+        self.t_s, self.step, self.law = t_s, step, law
+        self.partial = None          # a run's time history up to the failure (set by simulate)
+
+
+@dataclass(frozen=True)
+class LawSetup:
+    """What a law's factory is given about the vehicle it flies."""
+
+    signal_names: tuple          # every signal the runner measures (see :mod:`hsct_sim.core.signals`)
+    input_names: tuple           # the vehicle's inputs, model order
+    input_units: tuple           # each input's unit (deg; % for a rocket's TAU)
+    input_min: np.ndarray        # actuator travel, each input's unit
+    input_max: np.ndarray
+    dt_s: float                  # the step, s (the law is called once a step)
+    sensor_names: tuple = ()
+
+    @classmethod
+    def of(cls, model, dt_s: float, sensor_names=()) -> "LawSetup":
+        """The setup of an :class:`~hsct_sim.vehicle.model.AircraftModel` with named sensors."""
+        return cls(tuple(measured_signals(sensor_names)), tuple(model.input_names), tuple(model.input_units),
+                   np.asarray(model.input_min, float), np.asarray(model.input_max, float), float(dt_s),
+                   tuple(sensor_names))
+
+    def index(self, names) -> np.ndarray:
+        return np.array([self.input_names.index(n) for n in names], dtype=np.int64)
+
+
+@runtime_checkable
+class Controller(Protocol):
+    """A control law (see the module's docstring for the contract, units and signs)."""
+
+    name: str
+    signals: tuple
+    inputs: tuple
+    state_names: tuple
+
+    def reset(self, t_s: float, y: dict, u: dict) -> dict: ...
+
+    def __call__(self, t_s: float, y: dict, state: dict): ...
+
+
+@dataclass
+class CompiledLaw:
+    """A law as numba functions on one aircraft's arrays, with its parameters (see the module docstring).
+
+    ``params`` (n_params,) for every aircraft or (n, n_params) one row each (a Monte Carlo's dispersed gains).
+    """
+
+    name: str
+    signals: tuple
+    inputs: tuple
+    state_names: tuple
+    init: object                 # numba: init(t, y, u, params, state) -> None
+    step: object                 # numba: step(t, y, params, state, cmd) -> None
+    params: np.ndarray = field(default_factory=lambda: np.zeros(0))
+
+    def param_rows(self, n: int) -> np.ndarray:
+        p = np.asarray(self.params, dtype=float)
+        return np.ascontiguousarray(np.broadcast_to(p if p.ndim == 2 else p[None, :], (n, p.shape[-1])))
+
+    def _arrays(self, y):
+        return np.ascontiguousarray(np.column_stack([np.asarray(y[s], dtype=float).reshape(-1) for s in self.signals])
+                                    if self.signals else np.zeros((len(next(iter(y.values()))), 0)))
+
+    def reset(self, t_s, y, u):
+        ys = self._arrays(y)
+        n = ys.shape[0]
+        us = np.ascontiguousarray(np.column_stack([np.asarray(u[i], float).reshape(-1) for i in self.inputs]))
+        st = np.zeros((n, len(self.state_names)))
+        p = self.param_rows(n)
+        for a in range(n):
+            self.init(float(t_s), ys[a], us[a], p[a], st[a])
+        return {name: st[:, j].copy() for j, name in enumerate(self.state_names)}
+
+    def __call__(self, t_s, y, state):
+        ys = self._arrays(y)
+        n = ys.shape[0]
+        st = np.ascontiguousarray(np.column_stack([state[s] for s in self.state_names]) if self.state_names
+                                  else np.zeros((n, 0)))
+        cmd = np.empty((n, len(self.inputs)))
+        p = self.param_rows(n)
+        for a in range(n):
+            self.step(float(t_s), ys[a], p[a], st[a], cmd[a])
+        for j, s in enumerate(self.state_names):
+            state[s][...] = st[:, j]
+        return cmd
+
+
+def load_law(spec: str, setup: LawSetup, params: dict | None = None):
+    """The law ``package.module:Factory`` (a file path ``path/to/file.py:Factory`` too) made for ``setup``
+    with ``params``; LawError naming what is missing or refused."""
+    if not isinstance(spec, str) or ":" not in spec:
+        raise LawError(f"a law is named 'package.module:Factory', got {spec!r}", law=str(spec))
+    module_name, _, attr = spec.rpartition(":")
+    try:
+        if module_name.endswith(".py"):
+            mod_spec = importlib.util.spec_from_file_location(f"hsct_law_{abs(hash(module_name))}", module_name)
+            if mod_spec is None:
+                raise ImportError(f"no file {module_name}")
+            module = importlib.util.module_from_spec(mod_spec)
+            mod_spec.loader.exec_module(module)
+        else:
+            module = importlib.import_module(module_name)
+        factory = getattr(module, attr)
+    except (ImportError, AttributeError, FileNotFoundError) as exc:
+        raise LawError(f"law {spec}: cannot load it: {exc}", law=spec) from None
+    try:
+        law = factory(setup, **dict(params or {}))
+    except LawError:
+        raise
+    except (TypeError, ValueError, KeyError) as exc:
+        raise LawError(f"law {spec}: its factory refused the parameters {dict(params or {})}: {exc}", law=spec) from None
+    return law
+
+
+class LawRunner:
+    """A law bound to a vehicle: checks the interface, calls it, and turns a failure into a :class:`LawError`
+    naming the time, the step and the law.  The one way every runner calls a law."""
+
+    def __init__(self, law, setup: LawSetup):
+        self.law, self.setup = law, setup
+        self.name = str(getattr(law, "name", type(law).__name__))
+        for attr in ("signals", "inputs", "state_names"):
+            if not hasattr(law, attr):
+                raise LawError(f"law {self.name} has no '{attr}': not a Controller (hsct_sim.control.interface)",
+                               law=self.name)
+        self.signals, self.inputs = tuple(law.signals), tuple(law.inputs)
+        self.state_names = tuple(law.state_names)
+        unknown = [s for s in self.signals if s not in setup.signal_names]
+        if unknown:
+            raise LawError(f"law {self.name} reads unknown signals {unknown}; signals are {setup.signal_names}",
+                           law=self.name)
+        unknown = [i for i in self.inputs if i not in setup.input_names]
+        if unknown:
+            raise LawError(f"law {self.name} commands unknown inputs {unknown}; inputs are {setup.input_names}",
+                           law=self.name)
+        self.index = setup.index(self.inputs)
+        self.state = None
+
+    def _y(self, y):
+        return {s: y[s] for s in self.signals}
+
+    def _fail(self, what, t, k):
+        return LawError(f"control law {self.name} {what} at t = {t:.4f} s (step {k})", t, k, self.name)
+
+    def reset(self, t_s: float, y: dict, u_held) -> dict:
+        """Engage the law at t with signals y and the held inputs u_held (n, n_inputs); returns its states."""
+        u = {name: u_held[:, i] for name, i in zip(self.inputs, self.index)}
+        try:
+            state = self.law.reset(t_s, self._y(y), u)
+        except Exception as exc:
+            raise self._fail(f"raised {type(exc).__name__}: {exc} in reset", t_s, 0) from exc
+        state = {} if state is None else state
+        if set(state) != set(self.state_names):
+            raise self._fail(f"reset gave states {sorted(state)}, not its state_names {list(self.state_names)}", t_s, 0)
+        self.state = state
+        return state
+
+    def command(self, t_s: float, k: int, y: dict, u_held) -> np.ndarray:
+        """The inputs (n, n_inputs) for step k: ``u_held`` with the law's inputs replaced by its commands."""
+        try:
+            cmd = self.law(t_s, self._y(y), self.state)
+        except Exception as exc:
+            raise self._fail(f"raised {type(exc).__name__}: {exc}", t_s, k) from exc
+        n = u_held.shape[0]
+        cmd = np.asarray(cmd, dtype=float)
+        if cmd.shape == (len(self.inputs),) and n == 1:
+            cmd = cmd[None, :]
+        if cmd.shape != (n, len(self.inputs)):
+            raise self._fail(f"returned shape {cmd.shape}, not ({n}, {len(self.inputs)}) (aircraft, its inputs "
+                             f"{list(self.inputs)})", t_s, k)
+        if not np.all(np.isfinite(cmd)):
+            a, j = np.argwhere(~np.isfinite(cmd))[0]
+            raise self._fail(f"returned {cmd[a, j]} for {self.inputs[j]} (aircraft {a})", t_s, k)
+        u = np.array(u_held, dtype=float)
+        u[:, self.index] = cmd
+        return u

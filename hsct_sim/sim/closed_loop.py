@@ -1,0 +1,112 @@
+"""A compiled control law inside the compiled fixed-step loop: closed-loop steps with no Python per step.
+
+:func:`run_closed_loop` takes the steps :func:`hsct_sim.sim.simulation.simulate` takes for a
+:class:`hsct_sim.control.interface.CompiledLaw`, with the same arithmetic and the sampling contract of
+:mod:`hsct_sim.control.interface`: at step k the gust is drawn (as :mod:`hsct_sim.sim.fixed_step` does),
+the outputs are evaluated at x_k with the inputs held from the step before (what the law measures), the
+law's ``step`` turns the signals into commands, the commands (with the scheduled inputs for those it does
+not drive) are limited to the actuators' travel and held over the step, which
+:func:`hsct_sim.sim.fixed_step.advance_aircraft` takes.  It stops before a step that would fail (the model
+refuses the state, a non-finite command or state); with ``engage`` the law's ``init`` takes its states from
+the first step's signals and held inputs with the law's states and held inputs as they were at
+that step's start, and returns how many steps it took: the caller takes that step through the Python path,
+which names what went wrong.
+
+The loop is built once per law ``step`` function (numba specialises it on the law), on one thread or over
+the cores for batches, and is not cached on disk: a law compiles in the process that flies it.
+"""
+from __future__ import annotations
+
+import numba
+import numpy as np
+
+from ..core import state as S
+from ..core.turbulence import dryden_step
+from ..vehicle.model_kernel import evaluate_aircraft
+from .fixed_step import advance_aircraft
+
+_BUILT: dict = {}
+
+
+def closed_loop_kernel(law_init, law_step, parallel: bool):
+    """The compiled closed loop for the law's numba ``init`` and ``step`` (built at the first call for that law)."""
+    key = (law_init, law_step, bool(parallel))
+    if key not in _BUILT:
+        _BUILT[key] = _build(law_init, law_step, bool(parallel))
+    return _BUILT[key]
+
+
+def _build(law_init, law_step, parallel):
+    def loop(x, u_held, u_sched, engage, k0, t0, dt_s, y_src, in_index, params, lstate, u_min, u_max, wind, noise, z_u,
+             s_lat, gust_scale, tf, ti, to, turbulent, fdata, idata, dispersion, method, record_every, rec_x, rec_out,
+             rec_u, rec_cmd, counts, seen, tcounts, tseen, status):
+        n, n_states = x.shape
+        n_out, n_in, n_sig, n_law = rec_out.shape[2], u_held.shape[1], y_src.shape[0], in_index.shape[0]
+        x_new = np.empty((n, n_states))
+        out = np.empty((n, n_out))
+        spare = np.empty((n, n_out))
+        xdot = np.empty((n, n_states))
+        m_total = np.empty((n, 6, 6))
+        gust = np.zeros((n, 3))
+        u = np.empty((n, n_in))
+        u_cmd = np.empty((n, n_in))
+        lstate_before = np.empty_like(lstate)
+        for k in range(u_sched.shape[0]):
+            t = t0 + (k0 + k) * dt_s
+            lstate_before[...] = lstate
+            for a in numba.prange(n):
+                if turbulent:
+                    vt = np.sqrt(x[a, S.U] ** 2 + x[a, S.V] ** 2 + x[a, S.W] ** 2)
+                    dryden_step(tf, ti, to, z_u[a:a + 1], s_lat[a], noise[k, a], dt_s, vt, x[a, S.H], gust[a],
+                                tcounts[a], tseen[a])
+                    for i in range(3):
+                        gust[a, i] *= gust_scale[a]
+                disp = dispersion[a % dispersion.shape[0]]
+                status[a] = evaluate_aircraft(x[a], u_held[a], wind[a], gust[a], fdata, idata, disp, True, xdot[a],
+                                              out[a], m_total[a], counts[a], seen[a])
+                if status[a] != 0:
+                    continue
+                y = np.empty(n_sig)
+                for i in range(n_sig):
+                    j = y_src[i]
+                    y[i] = x[a, j] if j < n_states else out[a, j - n_states]
+                cmd = np.empty(n_law)
+                if engage and k == 0:
+                    for i in range(n_law):
+                        cmd[i] = u_held[a, in_index[i]]
+                    law_init(t, y, cmd, params[a], lstate[a])
+                law_step(t, y, params[a], lstate[a], cmd)
+                for i in range(n_in):
+                    u_cmd[a, i] = u_sched[k, a, i]
+                for i in range(n_law):
+                    u_cmd[a, in_index[i]] = cmd[i]
+                for i in range(n_in):
+                    if not np.isfinite(u_cmd[a, i]):
+                        status[a] = -2
+                    u[a, i] = min(max(u_cmd[a, i], u_min[i]), u_max[i])
+                if status[a] != 0:
+                    continue
+                status[a] = advance_aircraft(x[a], u[a], wind[a], gust[a], fdata, idata, disp, method, dt_s, False,
+                                             x_new[a], spare[a], m_total[a], counts[a], seen[a])
+            for a in range(n):
+                if status[a] != 0:
+                    lstate[...] = lstate_before
+                    return k
+            if k % record_every == 0:
+                j = k // record_every
+                for a in range(n):
+                    for i in range(n_states):
+                        rec_x[j, a, i] = x[a, i]
+                    for i in range(n_out):
+                        rec_out[j, a, i] = out[a, i]
+                    for i in range(n_in):
+                        rec_u[j, a, i] = u[a, i]
+                        rec_cmd[j, a, i] = u_cmd[a, i]
+            for a in range(n):
+                for i in range(n_states):
+                    x[a, i] = x_new[a, i]
+                for i in range(n_in):
+                    u_held[a, i] = u[a, i]
+        return u_sched.shape[0]
+
+    return numba.njit(nogil=True, error_model="numpy", parallel=parallel)(loop)
