@@ -31,7 +31,10 @@ from hsct_sim.sim.simulation import simulate  # noqa: E402
 from hsct_sim.vehicle.model import AircraftModel  # noqa: E402
 
 
-def hsct_steps_per_second(n_aircraft: int, sim_seconds: float, rate_hz: float, repeats: int = 3) -> dict:
+def hsct_steps_per_second(n_aircraft: int, sim_seconds: float, rate_hz: float, repeats: int = 3,
+                          law: bool = False) -> dict:
+    """``law``: the loop closed by a compiled law (hsct_sim.control.attitude_hold) inside the compiled loop;
+    its compile (once per process) is paid by a warm-up run, outside the timing."""
     sc = load_scenario("yaw_doublet")
     earth = sc.model.earth.with_rotation(True)
     model = AircraftModel(sc.vehicle, sc.model.mass, earth, sc.model.options, sc.model.sensors_bs_bl_wl_in)
@@ -44,11 +47,18 @@ def hsct_steps_per_second(n_aircraft: int, sim_seconds: float, rate_hz: float, r
     x0 = np.tile(x, (n_aircraft, 1))
     dt = 1.0 / rate_hz
     steps = int(round(sim_seconds * rate_hz))
+    controller = None
+    if law:
+        from hsct_sim.control.attitude_hold import attitude_hold_compiled
+        from hsct_sim.control.interface import LawSetup
+        controller = attitude_hold_compiled(LawSetup.of(model, dt, sc.sensor_names))
+        simulate(model, x0, sc.schedule(), 2 * dt, dt, "euler", controller=controller)
     walls = []
     for _ in range(repeats):
         turb = DrydenTurbulence(seed=1, n=n_aircraft)
         t0 = time.perf_counter()
-        th = simulate(model, x0, sc.schedule(), sim_seconds, dt, "euler", turbulence=turb, record_every=steps)
+        th = simulate(model, x0, sc.schedule(), sim_seconds, dt, "euler", turbulence=turb, record_every=steps,
+                      controller=controller)
         walls.append(time.perf_counter() - t0)
     assert np.all(np.isfinite(th.states)), "benchmark run went non-finite"
     best = min(walls)
@@ -70,11 +80,14 @@ def main(argv=None) -> int:
     peer = jsbsim_peer.measure_steps_per_second(1.0 / args.rate, sim_seconds=args.seconds * 5)
     print(f"JSBSim {jsbsim_peer.jsbsim.__version__} Concorde at {args.rate:g} Hz: "
           f"{peer['steps_per_s_best']:,.0f} steps/s (sane end state: {peer['sane']})")
-    print(f"{'aircraft':>9} {'aircraft-steps/s':>17} {'ratio to JSBSim':>16}")
-    for n in args.batch:
-        ours = hsct_steps_per_second(n, args.seconds if n < 1000 else args.seconds / 4, args.rate)
-        rate = ours['aircraft_steps_per_s']
-        print(f"{n:9d} {rate:17,.0f} {rate / peer['steps_per_s_best']:16.3f}")
+    for law in (False, True):
+        print("open loop (the scenario's schedule)" if not law else
+              "closed loop, compiled law in the compiled loop (hsct_sim.control.attitude_hold)")
+        print(f"{'aircraft':>9} {'aircraft-steps/s':>17} {'ratio to JSBSim':>16}")
+        for n in args.batch:
+            ours = hsct_steps_per_second(n, args.seconds if n < 1000 else args.seconds / 4, args.rate, law=law)
+            rate = ours['aircraft_steps_per_s']
+            print(f"{n:9d} {rate:17,.0f} {rate / peer['steps_per_s_best']:16.3f}")
     return 0
 
 

@@ -8,7 +8,8 @@ Layers, bottom to top (each imports only those below it; ``tests/test_layers.py`
 ``core`` (equations, Earth, atmosphere, data files) < ``vehicle`` (aero, propulsion, mass, the model)
 < ``control`` (schedules and laws) < ``sim`` (stepper, simulation, scenarios) < ``analysis`` (trim,
 linear models, modes) < ``tp2835`` (NASA LINEAR) < ``recording`` (logs) < ``report`` (plots,
-summaries) < ``campaign`` (Monte Carlo and sweeps, local or on Ray) < ``ros`` (nodes) < ``app`` (the command line).
+summaries) < ``campaign`` (Monte Carlo and sweeps, local or on Ray) < ``gym`` (Gymnasium environments)
+< ``ros`` (nodes) < ``app`` (the command line).
 """
 from importlib import import_module
 

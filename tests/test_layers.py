@@ -11,7 +11,7 @@ from pathlib import Path
 PACKAGE = Path(__file__).resolve().parents[1] / "hsct_sim"
 
 # Bottom to top; a module may import its own layer and the layers below it.
-LAYERS = ("core", "vehicle", "control", "sim", "analysis", "tp2835", "recording", "report", "campaign", "ros", "app")
+LAYERS = ("core", "vehicle", "control", "sim", "analysis", "tp2835", "recording", "report", "campaign", "gym", "ros", "app")
 ROS_MODULES = ("rclpy", "hsct_msgs", "rosgraph_msgs", "std_msgs", "std_srvs", "sensor_msgs", "nav_msgs",
                "geometry_msgs", "tf2_msgs", "builtin_interfaces", "rcl_interfaces", "launch", "launch_ros")
 # Logs are pure I/O: reading or writing one never runs the model.

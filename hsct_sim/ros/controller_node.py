@@ -114,6 +114,7 @@ class ControllerNode(ConfiguredNode):
         self.info = None
         self.law = None
         self.runner = None
+        self._needs_accel = False
         self.failure = None
         self._accel = {}                # stamp (ns) -> Accelerometers message, until its state comes
         self._pending = {}              # stamp (ns) -> FlightState message, until its accelerometers come
@@ -123,7 +124,6 @@ class ControllerNode(ConfiguredNode):
         self._epoch = 0                 # engage only on states of this epoch or later
         self.create_subscription(VehicleInfo, "vehicle_info", self._on_info, LATCHED_QOS)
         self.create_subscription(FlightState, "state", self._on_state, STREAM_QOS)
-        self.create_subscription(Accelerometers, "accelerometers", self._on_accel, STREAM_QOS)
         self.pub_surfaces = self.create_publisher(SurfaceCommand, "controls/surfaces", COMMAND_QOS)
         self.pub_throttle = self.create_publisher(ThrottleCommand, "controls/throttle", COMMAND_QOS)
         self.pub_named = self.create_publisher(NamedInputs, "controls/named", COMMAND_QOS)
@@ -156,6 +156,26 @@ class ControllerNode(ConfiguredNode):
         self._pitch_program = load_pitch_program(self.maneuver_file, names)
         self.loops.check_inputs(names)
         self._named = named_commands(names)
+        setup = LawSetup(tuple(measured_signals(info.sensor_names)), names, ("deg",) * len(names),
+                         np.asarray(info.input_min_deg, float), np.asarray(info.input_max_deg, float), float(info.dt_s),
+                         tuple(info.sensor_names))
+        if self.law_spec:
+            law = load_law(self.law_spec, setup, self.law_params)
+            what = f"law {self.law_spec} {self.law_params or ''}"
+        else:
+            law = ControlLaw(names, None, maneuvers, setup.input_min, setup.input_max, self.loops,
+                             self._pitch_program)
+            what = (f"{len(maneuvers)} maneuver(s) from {self.maneuver_file or '(none)'}; loops: "
+                    + (", ".join([n for n in ("pitch_damper", "yaw_damper", "altitude_hold", "mach_hold")
+                                  if getattr(self.loops, n)]
+                                 + (["pitch_program"] if self._pitch_program is not None else [])) or "none"))
+        runner = LawRunner(law, setup)
+        accel_names = set(setup.signal_names) - set(FLIGHT_STATE_SIGNALS)
+        self._needs_accel = any(s in accel_names for s in runner.signals)
+        if self._needs_accel:                    # before the reset: its first step's accelerometers are not missed
+            self.create_subscription(Accelerometers, "accelerometers", self._on_accel, STREAM_QOS)
+            settle = time.monotonic() + 0.5
+            self._wait("the accelerometers subscription", lambda: time.monotonic() > settle)
         base = None
         if self.option != "none":
             req = Trim.Request(option=self.option, apply=True)
@@ -187,29 +207,18 @@ class ControllerNode(ConfiguredNode):
                 raise ControllerError(f"trim {self.option} failed: {res.message}")
             base = np.asarray(res.u, float)
             self._epoch = res.epoch
+            self._accel.clear()                  # the accelerometers from before the trim (the same stamps)
             self.get_logger().info(f"trimmed ({self.option}) in {res.iterations} iterations: {res.message}")
         else:
             res = self._call(self.reset_client, Reset.Request(source="initial"), "sim/reset")
             if not res.success:
                 raise ControllerError(f"reset failed: {res.message}")
             self._epoch = res.epoch
+            self._accel.clear()                  # the accelerometers from before the reset (the same stamps)
             base = np.asarray(res.inputs, float)
         self._maneuvers = maneuvers
         self._base = np.asarray(base, float)
-        setup = LawSetup(tuple(measured_signals(info.sensor_names)), names, ("deg",) * len(names),
-                         np.asarray(info.input_min_deg, float), np.asarray(info.input_max_deg, float), float(info.dt_s),
-                         tuple(info.sensor_names))
-        if self.law_spec:
-            law = load_law(self.law_spec, setup, self.law_params)
-            what = f"law {self.law_spec} {self.law_params or ''}"
-        else:
-            law = ControlLaw(names, self._base, maneuvers, setup.input_min, setup.input_max, self.loops,
-                             self._pitch_program)
-            what = (f"{len(maneuvers)} maneuver(s) from {self.maneuver_file or '(none)'}; loops: "
-                    + (", ".join([n for n in ("pitch_damper", "yaw_damper", "altitude_hold", "mach_hold")
-                                  if getattr(self.loops, n)]
-                                 + (["pitch_program"] if self._pitch_program is not None else [])) or "none"))
-        self.runner = LawRunner(law, setup)
+        self.runner = runner
         self.get_logger().info(f"engaging: {what}; commands on "
                                f"{'controls/named' if self._named else 'controls/surfaces and controls/throttle'}")
         early, self._early_state = self._early_state, None
@@ -237,6 +246,9 @@ class ControllerNode(ConfiguredNode):
             self._early_state = msg
             return
         if msg.epoch < self._epoch:
+            return
+        if not self._needs_accel:               # a law that reads no accelerometer: each state is enough
+            self._command(msg, None)
             return
         key = _stamp_ns(msg.header.stamp)
         accel = self._accel.pop(key, None)
@@ -310,10 +322,11 @@ def _stamp_ns(stamp) -> int:
     return int(stamp.sec) * 1_000_000_000 + int(stamp.nanosec)
 
 
-def signals_of(state: FlightState, accel: Accelerometers) -> dict:
-    """A law's signals {name: (1,)} from one step's FlightState and Accelerometers (hsct_sim.core.signals)."""
+def signals_of(state: FlightState, accel: Accelerometers | None) -> dict:
+    """A law's signals {name: (1,)} from one step's FlightState and Accelerometers (hsct_sim.core.signals);
+    without accelerometers (a law that reads none), the state's only."""
     y = {f: np.array([getattr(state, f)]) for f in FLIGHT_STATE_SIGNALS}
-    for axis in "xyz":
+    for axis in "xyz" if accel is not None else "":
         y[f"n{axis}_g"] = np.array([getattr(accel.cg, f"n{axis}_g")])
         for sensor in accel.sensors:
             y[f"n{axis}_{sensor.name}_g"] = np.array([getattr(sensor, f"n{axis}_g")])

@@ -1,0 +1,77 @@
+"""hsct_sim.gym: Gymnasium environments on the same model and sampling contract as the library."""
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+gym = pytest.importorskip("gymnasium")
+
+from hsct_sim.gym import DEFAULT_ACTIONS, HsctEnv, HsctVectorEnv  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_the_env_passes_gymnasiums_checker_and_resets_deterministically():
+    from gymnasium.utils.env_checker import check_env
+    env = HsctEnv()
+    check_env(env, skip_render_check=True)
+    a, _ = env.reset(seed=7)
+    b, _ = env.reset(seed=7)
+    c, _ = env.reset(seed=8)
+    assert np.array_equal(a, b) and not np.array_equal(a, c)
+    assert env.action_space.shape == (len(DEFAULT_ACTIONS),)
+    assert env.action_space.high[DEFAULT_ACTIONS.index("PLA1")] == 100.0     # the power lever's travel, deg
+
+
+def test_the_vector_env_is_the_library_run_aircraft_by_aircraft():
+    """Three aircraft, held inputs: each one's observations are the library's open-loop run of its reset state,
+    the altitude to the bit; and one aircraft of the vector env is the single env with the same seed."""
+    from hsct_sim import simulate
+    from hsct_sim.control.maneuvers import InputSchedule
+    env = HsctVectorEnv(num_envs=3)
+    obs0, _ = env.reset(seed=3)
+    air = env._air
+    x0, u0 = air.x.copy(), air.u.copy()
+    action = u0[:, air.a_index]
+    hist = [obs0]
+    for _ in range(40):
+        obs, reward, term, trunc, _ = env.step(action)
+        hist.append(obs)
+    sc = air.sc
+    lib = simulate(sc.model, x0, InputSchedule(sc.model.input_names, sc.u0), 40 * sc.dt_s, sc.dt_s, sc.method)
+    h = np.array(hist)[:, :, air.observations.index("altitude_ft")]
+    assert np.array_equal(h, lib["h"])
+    assert not np.array_equal(h[:, 0], h[:, 1])                 # each its own perturbation
+    assert reward.shape == (3,) and np.all(reward <= 0.0)
+    single = HsctEnv()
+    o1, _ = single.reset(seed=3)
+    one = HsctVectorEnv(num_envs=1)
+    ov, _ = one.reset(seed=3)
+    assert np.array_equal(o1, ov[0])
+
+
+def test_an_ended_episode_resets_in_the_same_step():
+    from hsct_sim.gym import Task
+    task = Task(lambda o, ref: -np.abs(o["q_rps"]), lambda o, ref: np.zeros(len(o["q_rps"]), bool), max_steps=3)
+    env = HsctVectorEnv(num_envs=2, task=task)
+    obs, _ = env.reset(seed=1)
+    a = env._air.u[:, env._air.a_index]
+    for k in range(3):
+        obs, r, term, trunc, info = env.step(a)
+    assert trunc.all() and info["_final_obs"].all()
+    assert np.array_equal(obs[:, 0], env._air.sc.x0[6] * np.ones(2))       # back at the start's altitude
+    with pytest.raises(ValueError, match="non-finite action"):
+        env.step(np.full_like(a, np.nan))
+
+
+@pytest.mark.parametrize("script,args", [("gym_pd_rollout.py", ["--num-envs", "8", "--steps", "5"]),
+                                         ("my_law.py", ["--seconds", "2"])])
+def test_example_runs(script, args):
+    proc = subprocess.run([sys.executable, str(ROOT / "examples" / script), *args], capture_output=True, text=True,
+                          timeout=600, cwd=ROOT)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    assert ("aircraft-steps/s" in proc.stdout) if "gym" in script else ("NzPitchDamper" in proc.stdout)
