@@ -3,7 +3,8 @@
 :func:`run_closed_loop` takes the steps :func:`hsct_sim.sim.simulation.simulate` takes for a
 :class:`hsct_sim.control.interface.CompiledLaw`, with the same arithmetic and the sampling contract of
 :mod:`hsct_sim.control.interface`: at step k the gust is drawn (as :mod:`hsct_sim.sim.fixed_step` does),
-the outputs are evaluated at x_k with the inputs held from the step before (what the law measures), the
+the outputs are evaluated at x_k with the inputs held from the step before (what the law measures; for a law
+reading states only, on the recorded steps alone, the values being the same), the
 law's ``step`` turns the signals into commands, the commands (with the scheduled inputs for those it does
 not drive) are limited to the actuators' travel and held over the step, which
 :func:`hsct_sim.sim.fixed_step.advance_aircraft` takes.  It stops before a step that would fail (the model
@@ -42,6 +43,9 @@ def _build(law_init, law_step, parallel):
              rec_u, rec_cmd, counts, seen, tcounts, tseen, status):
         n, n_states = x.shape
         n_out, n_in, n_sig, n_law = rec_out.shape[2], u_held.shape[1], y_src.shape[0], in_index.shape[0]
+        reads_outputs = False
+        for i in range(n_sig):
+            reads_outputs = reads_outputs or y_src[i] >= n_states
         x_new = np.empty((n, n_states))
         out = np.empty((n, n_out))
         spare = np.empty((n, n_out))
@@ -62,10 +66,11 @@ def _build(law_init, law_step, parallel):
                     for i in range(3):
                         gust[a, i] *= gust_scale[a]
                 disp = dispersion[a % dispersion.shape[0]]
-                status[a] = evaluate_aircraft(x[a], u_held[a], wind[a], gust[a], fdata, idata, disp, True, xdot[a],
-                                              out[a], m_total[a], counts[a], seen[a])
-                if status[a] != 0:
-                    continue
+                if reads_outputs or k % record_every == 0:     # a law of states alone needs no evaluation here
+                    status[a] = evaluate_aircraft(x[a], u_held[a], wind[a], gust[a], fdata, idata, disp, True,
+                                                  xdot[a], out[a], m_total[a], counts[a], seen[a])
+                    if status[a] != 0:
+                        continue
                 y = np.empty(n_sig)
                 for i in range(n_sig):
                     j = y_src[i]

@@ -140,7 +140,7 @@ def simulate(model: AircraftModel, x0, inputs, t_final_s: float, dt_s: float, me
             u_cmd = np.broadcast_to(np.asarray(inputs(t), dtype=float), (n, model.n_inputs))
             record = k % record_every == 0
             if loop is not None:
-                u_cmd, measured = loop.command(t, k, u_cmd)
+                u_cmd, measured = loop.command(t, k, u_cmd, record)
             u = stepper.applied(u_cmd)
             ev = stepper.evaluate(u, want_outputs=record and loop is None)
             if record:
@@ -220,6 +220,7 @@ class _Loop:
         self.sources = measured_signals(sensor_names)
         self.u_held = None             # the inputs held before the step: at the start, the schedule's, limited
         self.compiled = isinstance(law, CompiledLaw) and stepper.compiled
+        self.reads_outputs = any(not isinstance(self.sources[s], int) for s in self.runner.signals)
 
     def measure(self, outputs) -> dict:
         """The law's signals {name: (n,)} at the stepper's state from the outputs {name: (n,)}."""
@@ -231,11 +232,14 @@ class _Loop:
         if self.u_held is None:
             self.u_held = np.minimum(np.maximum(u_sched, self.stepper.input_min), self.stepper.input_max)
 
-    def command(self, t, k, u_sched):
-        """(commanded inputs (n, n_inputs), the evaluation the law measured) for step k at time t."""
+    def command(self, t, k, u_sched, record: bool = True):
+        """(commanded inputs (n, n_inputs), the evaluation the law measured, None if not recorded and the law
+        reads states alone) for step k at time t."""
         self.start(u_sched)
-        measured = self.stepper.evaluate(self.u_held, want_outputs=True)
-        y = self.measure(measured.outputs)
+        measured = None
+        if record or self.reads_outputs:
+            measured = self.stepper.evaluate(self.u_held, want_outputs=True)
+        y = self.measure(measured.outputs if measured is not None else {})
         if self.runner.state is None:
             self.runner.reset(t, y, self.u_held)
         return self.runner.command(t, k, y, u_sched), measured
