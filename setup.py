@@ -30,6 +30,8 @@ setup(
                              # frames' oracle (tests/test_frames_geodetic.py), socket listings of nodes
                              "pymap3d>=3", "psutil>=5"],
                     "bench": ["jsbsim>=1.2", "psutil>=5", "py-spy>=0.3"],   # py-spy: profiles of the node benchmarks
+                    # hsct_sim.gym: Gymnasium environments (one aircraft, and N stepped in one compiled call)
+                    "gym": ["gymnasium>=1.0"],
                     "foxglove": ["foxglove-sdk>=0.30,<0.31", "websockets>=13"],
                     # Monte Carlo and sweep campaigns (hsct_sim.campaign): Ray tasks, Parquet results, StateSpace export
                     "campaign": ["ray>=2.9", "pyarrow>=14", "control>=0.10"],

@@ -11,6 +11,7 @@ import pytest
 from hsct_sim.core import state as S
 from hsct_sim.core.atmosphere import atmosphere
 from hsct_sim.core.initial_conditions import rigid_state
+from hsct_sim.core.signals import measured_signals
 from hsct_sim.sim.scenario import load_scenario
 from hsct_sim.sim.simulation import simulate
 
@@ -42,8 +43,12 @@ def test_f16_case_starts_from_the_models_trim_at_its_condition(name):
 def test_unaugmented_law_holds_the_trim_controls():
     """Case 11 flies F16_control with augmentation and autopilot off: its outputs are the trimmed controls."""
     sc = load_scenario("nesc_11")
-    u = sc.feedback()(0.0, sc.x0[None, :], sc.u0[None, :])
-    np.testing.assert_allclose(u[0], sc.u0, rtol=1e-9, atol=1e-9)
+    law = sc.controller()
+    ev = sc.model.evaluate(sc.x0[None, :], sc.u0[None, :])
+    sources = measured_signals(sc.sensor_names)
+    y = {s: sc.x0[None, v] if isinstance(v, int) else ev.outputs[v] for s, v in sources.items() if s in law.signals}
+    cmd = law(0.0, y, law.reset(0.0, y, {}))
+    np.testing.assert_allclose(cmd[0], sc.u0[[sc.model.input_index(i) for i in law.inputs]], rtol=1e-9, atol=1e-9)
 
 
 def test_sphere_feels_the_shear_linear_in_geodetic_height():

@@ -29,10 +29,10 @@ from ..core import state as S
 from ..core.atmosphere import atmosphere
 from ..core.config_io import check_keys, require
 from ..core.kernel_data import KernelData
+from ..core.limits import clamp
 from ..core.tables import DataFileError
 from ..vehicle.daveml import bind, read_daveml
 from ..vehicle.daveml_kernel import daveml_bound_rows
-from .pitch_program import clamp
 
 KT_FPS = 1852.0 / 0.3048 / 3600.0
 #: The aircraft quantities a law may read, by AIAA standard name: (column of the sources, units).
@@ -49,11 +49,18 @@ def equivalent_airspeed_kt(vt_fps, density_slugft3, standard: str):
 
 
 class DaveMLLaw:
-    """``simulate``'s feedback: u = the law's outputs at (t, x), the other inputs as scheduled."""
+    """A law of the controller interface (:mod:`hsct_sim.control.interface`): its commands are the file's outputs
+    at (t, y), the other inputs as the runner holds them (the scenario's schedule); no states."""
+
+    state_names = ()
+    #: The measured signals the law reads (FlightState fields, :mod:`hsct_sim.core.signals`).
+    signals = ("altitude_ft", "vt_fps", "mach", "qbar_psf", "alpha_rad", "beta_rad", "phi_rad", "theta_rad",
+               "psi_rad", "p_rps", "q_rps", "r_rps", "latitude_rad", "longitude_rad")
 
     def __init__(self, spec: dict, model, x0, src: str, base: Path):
         check_keys(spec, {"file", "commands", "outputs", "cross_track", "names"}, src, "daveml_law")
         self.path = base / str(require(spec, "file", src, "daveml_law"))
+        self.name = f"daveml:{self.path.name}"
         self.model = model
         dml = read_daveml(self.path)
         commands = dict(spec.get("commands") or {})
@@ -73,6 +80,7 @@ class DaveMLLaw:
                 raise DataFileError(src, f"daveml_law.outputs.{out}", f"unknown input {inp!r}; inputs are "
                                                                       f"{model.input_names}")
             self.columns.append(model.input_index(inp))
+        self.inputs = tuple(outputs.values())
         units = {n: ("pct" if u in ("%",) else u) for n, u in zip(model.input_names, model.input_units)}
         self.binding = bind(dml, inputs, {o: units[i] for o, i in outputs.items()}, dict(spec.get("names") or {}),
                             f"{src}: daveml_law")
@@ -94,30 +102,30 @@ class DaveMLLaw:
                 value = v
         return value
 
-    def sources(self, t, x) -> np.ndarray:
-        """The law's inputs (n, sources) in the product's units at time ``t`` (s) and states ``x``."""
-        x = np.atleast_2d(x)
-        ev = self.model.evaluate(x, np.zeros((x.shape[0], self.model.n_inputs)), want_outputs=True).outputs
+    def sources(self, t, y) -> np.ndarray:
+        """The law's inputs (n, sources) in the product's units at time ``t`` (s) from the signals ``y``."""
+        lat, lon, h = (np.asarray(y[k], dtype=float).reshape(-1) for k in ("latitude_rad", "longitude_rad",
+                                                                           "altitude_ft"))
         earth = self.model.earth
-        m_r, n_r = earth.radii_ft(x[:, S.LAT])
-        d_north = (x[:, S.LAT] - self.origin[0]) * (m_r + x[:, S.H])
-        d_east = (x[:, S.LON] - self.origin[1]) * (n_r + x[:, S.H]) * np.cos(x[:, S.LAT])
+        m_r, n_r = earth.radii_ft(lat)
+        d_north = (lat - self.origin[0]) * (m_r + h)
+        d_east = (lon - self.origin[1]) * (n_r + h) * np.cos(lat)
         cross = d_east * np.cos(self.course) - d_north * np.sin(self.course) + self._at(self.offsets, t)
-        eas_kt = equivalent_airspeed_kt(ev["vt_fps"], ev["density_slugft3"], earth.atmosphere)
-        cols = [x[:, S.H], ev["vt_fps"], ev["mach"], eas_kt, ev["alpha_rad"], ev["beta_rad"], x[:, S.PHI],
-                x[:, S.THETA], x[:, S.PSI], x[:, S.P], x[:, S.Q], x[:, S.R], x[:, S.LAT], x[:, S.LON], cross]
-        cols += [np.full(x.shape[0], self._at(s, t)) for s in self.schedules]
+        # EAS = VT sqrt(rho / rho_SL) = sqrt(2 qbar / rho_SL): the dynamic pressure carries the density.
+        rho_sl = float(atmosphere(0.0, earth.atmosphere).density_slugft3)
+        eas_kt = np.sqrt(2.0 * np.asarray(y["qbar_psf"], dtype=float).reshape(-1) / rho_sl) / KT_FPS
+        cols = [h] + [np.asarray(y[k], dtype=float).reshape(-1) for k in ("vt_fps", "mach")] + [eas_kt]
+        cols += [np.asarray(y[k], dtype=float).reshape(-1) for k in self.signals[4:12]] + [lat, lon, cross]
+        cols += [np.full(h.shape[0], self._at(s, t)) for s in self.schedules]
         return np.stack(cols, axis=1)
 
-    def outputs(self, t, x) -> np.ndarray:
-        """The law's outputs (n, len(outputs)) in the model inputs' units."""
-        src = self.sources(t, x)
+    def reset(self, t_s, y, u) -> dict:
+        return {}
+
+    def __call__(self, t_s, y, state) -> np.ndarray:
+        """The commands (n, len(inputs)) in the model inputs' units, limited to their travel."""
+        src = self.sources(t_s, y)
         out = np.empty((src.shape[0], len(self.columns)))
         counts, seen = self._kd.scratch(src.shape[0])
         daveml_bound_rows(self._f, self._i, self._o, src, out, counts, seen)
-        return out
-
-    def __call__(self, t, x, u):
-        u = np.array(np.atleast_2d(u), dtype=float)
-        u[:, self.columns] = self.outputs(t, x)
-        return clamp(u, self.u_min, self.u_max)
+        return clamp(out, self.u_min[self.columns], self.u_max[self.columns])

@@ -237,6 +237,25 @@ class Stepper:
         counts, seen = kd.scratch(n)
         slot_steps = np.full((max(kd.n_slots, 1), 2), -1, dtype=np.int64)
         status = np.zeros(n, dtype=np.int64)
+        wind, turbulence, tkd = self.loop_environment(m)
+        x = np.array(self.x, dtype=float)
+        done = run_steps(x, u_steps, wind, (fdata, idata, model.dispersion), turbulence,
+                         (method_code(self.method), self.dt_s, record_every), (rec_x, rec_out),
+                         (counts, seen, slot_steps), status, workspace(idata, n))
+        self.excursions.note_counts(counts, seen)
+        tkd.absorb(*turbulence[-2:])
+        self.excursions.note_steps(kd, slot_steps, self.t, self.dt_s)
+        self.x = x
+        self.k += done
+        self._gust = None
+        n_rec = -(-done // record_every)
+        return done, rec_x[:n_rec], rec_out[:n_rec]
+
+    def loop_environment(self, m: int):
+        """What a compiled loop of ``m`` steps from here takes of the air: the steady wind (n, 3) ft/s NED, the
+        turbulence group of :func:`~hsct_sim.sim.fixed_step.run_steps` (its noise drawn for the m steps), and the
+        Dryden tables' KernelData (whose counts the group's last two arrays are)."""
+        n = self.x.shape[0]
         wind = np.zeros((n, 3))
         if self.wind_ned_fps is not None:
             wind[...] = self.wind_ned_fps
@@ -250,19 +269,7 @@ class Stepper:
             tkd, toffset, tf, ti = _NO_TURBULENCE
             z_u, s_lat, noise, scale = np.zeros(n), np.zeros((n, 2, 2)), np.zeros((1, 1, 3)), np.ones(n)
         tcounts, tseen = tkd.scratch(n)
-        x = np.array(self.x, dtype=float)
-        done = run_steps(x, u_steps, wind, (fdata, idata, model.dispersion),
-                         (turb is not None, noise, z_u, s_lat, scale, tf, ti, toffset, tcounts, tseen),
-                         (method_code(self.method), self.dt_s, record_every), (rec_x, rec_out),
-                         (counts, seen, slot_steps), status, workspace(idata, n))
-        self.excursions.note_counts(counts, seen)
-        tkd.absorb(tcounts, tseen)
-        self.excursions.note_steps(kd, slot_steps, self.t, self.dt_s)
-        self.x = x
-        self.k += done
-        self._gust = None
-        n_rec = -(-done // record_every)
-        return done, rec_x[:n_rec], rec_out[:n_rec]
+        return wind, (turb is not None, noise, z_u, s_lat, scale, tf, ti, toffset, tcounts, tseen), tkd
 
     def _check_finite(self, arr, kind):
         bad = ~np.isfinite(arr)
