@@ -11,10 +11,11 @@ import pytest
 import yaml
 
 from hsct_sim.analysis.gearing import default_gearing
-from hsct_sim.control.pitch_program import PitchProgram, PitchProgramError, clamp
+from hsct_sim.control.pitch_program import PitchProgram, PitchProgramError
 from hsct_sim.core import state as S
 from hsct_sim.core.atmosphere import atmosphere
 from hsct_sim.core.config_io import config_dir
+from hsct_sim.core.limits import clamp
 from hsct_sim.core.units import FT_M, LBF_N, SLUG_KG
 from hsct_sim.report.summary import burnout_index
 from hsct_sim.sim.scenario import load_scenario, run_scenario

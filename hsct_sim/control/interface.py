@@ -41,10 +41,11 @@ from typing import Protocol, runtime_checkable
 
 import numpy as np
 
+from ..core.errors import HsctSimError
 from ..core.signals import measured_signals
 
 
-class LawError(ValueError):
+class LawError(HsctSimError, ValueError):
     """A control law failed or broke the interface; ``t_s``, ``step`` and ``law`` say where and which."""
 
     def __init__(self, message: str, t_s: float = float("nan"), step: int = -1, law: str = ""):

@@ -18,7 +18,8 @@ _TYPES = {"bool": ParameterType.PARAMETER_BOOL, "integer": ParameterType.PARAMET
 
 # Discovery on loopback showed a new process the graph's nodes in 0.3-1.6 s (2 loaded cores): the time, from
 # the node's creation, it looks for another of its name (the dynamics node's own loading takes most of it).
-DUPLICATE_WAIT_S = 2.0
+# HSCT_DUPLICATE_WAIT_S sets another (s): a machine loaded beyond that discovers later.
+DUPLICATE_WAIT_S = float(os.environ.get("HSCT_DUPLICATE_WAIT_S") or 2.0)
 
 
 def check_parameter(name: str, kind: str, value, low, high) -> None:

@@ -41,6 +41,8 @@ def test_parameter_out_of_range_is_a_configuration_error(nodes, node, params, wo
 def test_second_dynamics_node_of_the_same_name_refuses(nodes, client):
     first = nodes.start("dynamics", DYNAMICS)
     client.wait_for(lambda: ("dynamics", "/hsct") in client.node.get_node_names_and_namespaces(), 60, "the first")
+    # Discovery under the suite's parallel load can take longer than the default look (node_base.DUPLICATE_WAIT_S).
+    nodes.env["HSCT_DUPLICATE_WAIT_S"] = "15"
     second = nodes.start("dynamics", DYNAMICS)
     assert second.wait(timeout=60) == 2, nodes.log(second)
     assert "another node named /hsct/dynamics is running on this ROS graph" in nodes.log(second)

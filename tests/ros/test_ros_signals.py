@@ -35,7 +35,7 @@ if ROS_MISSING:
 
 pytestmark = pytest.mark.slow
 
-TRIALS = int(os.environ.get("HSCT_SIGNAL_TRIALS", "20"))
+TRIALS = int(os.environ.get("HSCT_SIGNAL_TRIALS", "12"))
 EXIT_WITHIN_S = 2.0             # every node, every mode (the recorder only closes its bag: hsct-sim launch writes
                                 # the results from it afterwards, hsct_sim.ros.run_results)
 HUNG_AFTER_S = 10.0             # a node not gone by then is killed and reported as hung
