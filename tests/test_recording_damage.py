@@ -39,13 +39,15 @@ def test_sigkill_mid_run_leaves_a_log_readable_up_to_the_last_flush(tmp_path):
     env = dict(os.environ, PYTHONPATH=os.pathsep.join(sys.path))
     child = subprocess.Popen([sys.executable, "-c", _CHILD, str(bag), str(flush_s)], stdout=subprocess.PIPE,
                              text=True, env=env)
-    written = 0
+    written, first = 0, None
     start = time.monotonic()
     while time.monotonic() - start < 2.5:
         line = child.stdout.readline()
         if not line:
             break
         written = int(line)
+        if first is None:           # the writing rate from the first message: the child's start-up writes none
+            first = (time.monotonic(), written)
     os.kill(child.pid, signal.SIGKILL)
     child.wait()
     tail = child.stdout.read().split()
@@ -56,7 +58,7 @@ def test_sigkill_mid_run_leaves_a_log_readable_up_to_the_last_flush(tmp_path):
     assert not log.complete and log.stopped_at and "stopped at byte" in log.stopped_at
     got = [m.sequence for m in log.messages]
     assert got == list(range(len(got)))                  # every message before the kill, in order, none damaged
-    per_s = written / (time.monotonic() - start)
+    per_s = (written - first[1]) / (time.monotonic() - first[0])
     assert len(got) >= written - per_s * (flush_s + 0.5)  # lost at most the last flush interval (plus slack)
     assert log.metadata["hsct_sim.run"]["format"] == "kill test"
     assert (bag / "metadata.yaml").is_file()
