@@ -21,10 +21,8 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-from ..core import state as S
-from ..core.turbulence import dryden_step
 from ..vehicle.model_kernel import evaluate_aircraft
-from .fixed_step import advance_aircraft
+from .fixed_step import advance_aircraft, draw_gust
 
 _BUILT: dict = {}
 
@@ -68,11 +66,8 @@ def _build(law_init, law_step, parallel):
             lstate_before[...] = lstate
             for a in numba.prange(n):
                 if turbulent:
-                    vt = np.sqrt(x[a, S.U] ** 2 + x[a, S.V] ** 2 + x[a, S.W] ** 2)
-                    dryden_step(tf, ti, to, z_u[a:a + 1], s_lat[a], noise[k, a], dt_s, vt, x[a, S.H], gust[a],
-                                tcounts[a], tseen[a])
-                    for i in range(3):
-                        gust[a, i] *= gust_scale[a]
+                    draw_gust(x[a], gust_scale[a], tf, ti, to, z_u[a:a + 1], s_lat[a], noise[k, a], dt_s, gust[a],
+                              tcounts[a], tseen[a])
                 disp = dispersion[a % dispersion.shape[0]]
                 if reads_outputs or k % record_every == 0:     # a law of states alone needs no evaluation here
                     status[a] = evaluate_aircraft(x[a], u_held[a], wind[a], gust[a], fdata, idata, disp, True,

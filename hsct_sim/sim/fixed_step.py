@@ -86,6 +86,17 @@ def advance_aircraft(x, u, wind, gust, fdata, idata, dispersion, method, dt_s, w
     return 0
 
 
+@part("void(float64[:], float64, float64[:], int64[:], int64, float64[:], float64[:, :], float64[:], float64, "
+      "float64[:], int64[:], float64[:, :])", inline=True)
+def draw_gust(x, scale, tf, ti, to, z_u, s_lat, noise, dt_s, gust, counts, seen):
+    """One aircraft's Dryden gust (ft/s, body axes) for its step from ``x``, its filters' states advanced by
+    ``noise`` (:func:`hsct_sim.core.turbulence.dryden_step` at the state's speed and height), times ``scale``."""
+    vt = np.sqrt(x[S.U] ** 2 + x[S.V] ** 2 + x[S.W] ** 2)
+    dryden_step(tf, ti, to, z_u, s_lat, noise, dt_s, vt, x[S.H], gust, counts, seen)
+    for i in range(3):
+        gust[i] *= scale
+
+
 # What step_rows reports (bits).
 STEP_LIMITED, STEP_FAILED, STEP_OUTSIDE = 1, 2, 4
 
@@ -167,11 +178,8 @@ def _run_steps(x, u_steps, wind, model, turbulence, stepping, records, lookups, 
         record = k % record_every == 0
         for a in numba.prange(n):
             if turbulent:
-                vt = np.sqrt(x[a, S.U] ** 2 + x[a, S.V] ** 2 + x[a, S.W] ** 2)
-                dryden_step(tf, ti, to, z_u[a:a + 1], s_lat[a], noise[k, a], dt_s, vt, x[a, S.H], gust[a],
-                            tcounts[a], tseen[a])
-                for i in range(3):
-                    gust[a, i] *= gust_scale[a]
+                draw_gust(x[a], gust_scale[a], tf, ti, to, z_u[a:a + 1], s_lat[a], noise[k, a], dt_s, gust[a],
+                          tcounts[a], tseen[a])
             status[a] = advance_aircraft(x[a], u_steps[k, a], wind[a], gust[a], fdata, idata,
                                          dispersion[a % dispersion.shape[0]], method, dt_s, record, xdot[a], x_new[a],
                                          out[a], m_total[a], counts[a], seen[a], ws[a])
