@@ -42,3 +42,13 @@ def test_titled_with_the_scenario_flown():
     th.meta["scenario"] = "supersonic_cruise_stab_doublet"            # a ROS run's VehicleInfo says so
     first = summary(sc, {"ros": th}).splitlines()[0]
     assert first.startswith("supersonic_cruise_stab_doublet (flown")
+
+
+def test_a_run_named_by_its_scenario_file_is_that_scenario():
+    """`hsct-sim launch yaw_doublet`: VehicleInfo names the file (yaw_doublet), the scenario calls itself
+    yaw_doublet_check_case; the title is the scenario's, not "flown" as if another had been."""
+    sc = load_scenario("yaw_doublet")
+    th = run_scenario(dataclasses.replace(sc, duration_s=1.0))
+    th.meta["scenario"] = "yaw_doublet"
+    first = summary(sc, {"ros": th}).splitlines()[0]
+    assert sc.name != "yaw_doublet" and first == f"{sc.name}: {sc.description}"

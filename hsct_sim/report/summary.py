@@ -1,6 +1,8 @@
 """One-screen summaries of runs: peaks, Dutch-roll period and damping, pitch-program tracking, mass and thrust."""
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 
 from ..core.units import shown
@@ -63,7 +65,7 @@ def summary(scenario, runs: dict) -> str:
     q = lambda value, unit: "{:,.6g} {}".format(*shown(value, unit, si))   # noqa: E731
     first = next(iter(runs.values()))
     title = f"{scenario.name}: {scenario.description}"
-    if first.meta.get("scenario") and first.meta["scenario"] != scenario.name:
+    if first.meta.get("scenario") not in (None, "", scenario.name, Path(scenario.source).stem):
         title = f"{first.meta['scenario']} (flown; {scenario.name} gives the vehicle and maneuvers shown)"
     lines = [title,
              f"vehicle {scenario.vehicle.name}, mass {q(mass.weight_lbf, 'lbf')} at "
