@@ -147,8 +147,9 @@ def test_killed_worker_says_resume_completes(tmp_path, monkeypatch):
     monkeypatch.setattr(runner, "_real_execute_batch", runner.execute_batch, raising=False)
     monkeypatch.setattr(runner, "execute_batch", _dies_on_run_2)     # the pool's workers are forked: they see it
     folder = tmp_path / "out" / "tiny"
-    # The broken pool fails every batch in flight: the message names the one the runner saw first (2 or 3).
-    with pytest.raises(CampaignError, match="a worker process died .* while running batch [23].*--resume runs the rest"):
+    # A broken pool fails every batch in flight: the message names every unfinished one, the killed run's among them.
+    with pytest.raises(CampaignError, match=r"a worker process died .* with batches [\d, ]*\b2\b[\d, ]* unfinished.*"
+                                            r"--resume runs the rest"):
         run_campaign(load_campaign(spec_path), folder, workers=2)
     monkeypatch.setattr(runner, "execute_batch", runner._real_execute_batch)
     result = run_campaign(load_campaign(spec_path), folder, workers=1, resume=True)

@@ -159,8 +159,10 @@ def run_campaign(spec: CampaignSpec, folder, ray_address: str | None = None, wor
                     try:
                         result = fut.result()
                     except BrokenProcessPool:
-                        raise CampaignError(f"a worker process died (killed, or out of memory) while running batch "
-                                            f"{b}; the batches finished before it are saved in {folder}: "
+                        # A broken pool fails every batch in flight: which one's worker died is not known.
+                        unfinished = ", ".join(str(u) for u in sorted([b, *pending.values()]))
+                        raise CampaignError(f"a worker process died (killed, or out of memory) with batches "
+                                            f"{unfinished} unfinished; the batches finished are saved in {folder}: "
                                             "--resume runs the rest") from None
                     finished(b, result)
     if progress is not None:
