@@ -65,6 +65,26 @@ def test_a_part_whose_signature_does_not_fit_is_refused():
         half(1.0)
 
 
+def test_a_bound_call_checks_what_it_binds_once_and_computes_what_the_kernel_does():
+    """bound_call skips numba's typing at each call, so the arrays it binds are checked when bound: a float32
+    array (whose bytes the compiled function would read as float64) is refused naming its position; bound as
+    declared, the call returns the kernel's result and updates the bound array in place."""
+    import numba
+    import numpy as np
+
+    @numba.njit("float64(float64[::1], float64)")
+    def scale_and_sum(values, factor):
+        for i in range(values.size):
+            values[i] *= factor
+        return values.sum()
+
+    with pytest.raises(TypeError, match="argument 0 is array\\(float32"):
+        compiled.bound_call(scale_and_sum, np.ones(3, np.float32))
+    values = np.array([1.0, 2.0, 3.0])
+    call = compiled.bound_call(scale_and_sum, values)
+    assert call(2.0) == 12.0 and values.tolist() == [2.0, 4.0, 6.0]
+    assert call(0.5) == 6.0                       # the same array, updated by the first call
+
 def _closure(path):
     seen, todo = set(), [path]
     while todo:

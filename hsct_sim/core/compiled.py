@@ -246,6 +246,21 @@ class _FirstCall:
         return (self._compiled or self.compiled())(*args)
 
 
+def bound_call(dispatcher, *leading):
+    """``dispatcher`` (a kernel compiled for its one signature) with its leading arguments ``leading`` given once:
+    a callable of the remaining arguments that calls the compiled function itself.  numba's dispatcher types
+    every argument again at each call (0.5 us of a 1.1 us call with 15 arguments, measured), which a per-step
+    call repeating the same arrays need not pay: ``leading`` are checked against the signature here, once; the
+    remaining arguments are the caller's to give as declared (float64 arrays of the declared dimensions:
+    they are not checked)."""
+    (signature,) = dispatcher.signatures
+    for i, value in enumerate(leading):
+        got = numba.typeof(value)
+        if dispatcher.typingctx.can_convert(got, signature[i]) is None:
+            raise TypeError(f"{dispatcher.__name__}: argument {i} is {got}, the signature declares {signature[i]}")
+    return functools.partial(dispatcher.overloads[signature].entry_point, *leading)
+
+
 def serial_and_parallel(signature: str, fn, name: str) -> tuple:
     """``fn`` (a loop over aircraft with ``numba.prange``) as two kernels compiled at their first call:
     ``<name>_serial`` on one thread and ``<name>_parallel`` over all cores.  numba caches a kernel by its

@@ -5,7 +5,7 @@ g), actions the named inputs in their units (deg; PLA deg 0..100), bounded by th
 inputs not in the action are held at the start's.  Each ``step`` follows the sampling contract of
 :mod:`hsct_sim.control.interface`: the action a_k is held over [t_k, t_k + dt) (limited to the travel),
 and the observation returned is the one measured at x_{k+1} with a_k held, what a law would see at step k+1.
-A step is one compiled call for all the aircraft (:func:`hsct_sim.sim.env_step.env_step_kernel`: the step and
+A step is one compiled call for all the aircraft (:func:`hsct_sim.sim.env_step.env_step_call`: the step and
 the evaluation for the observations).
 
 The task (reward, termination) is the user's (:class:`Task`, callables of the named observations: arrays (n,)
@@ -25,7 +25,7 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 
 from ..core import state as S
 from ..core.signals import measured_signals
-from ..sim.env_step import ENV_ACTION_NOT_FINITE, ENV_NO_EVALUATION, env_step_kernel, signal_columns
+from ..sim.env_step import ENV_ACTION_NOT_FINITE, ENV_NO_EVALUATION, env_step_call, signal_columns
 from ..sim.fixed_step import method_code, step_row_layout
 from ..sim.scenario import load_scenario
 
@@ -113,8 +113,10 @@ class _Aircraft:
         self.ref = np.zeros_like(self.obs)
         self.status = np.full(self.n, ENV_NO_EVALUATION, np.int64)
         self.counts, self.seen = kd.scratch(self.n)
-        self.kernel = env_step_kernel(self.n, self.idata)
         self.k = np.zeros(self.n, np.int64)
+        self.call = env_step_call(self.x, self.a_index, self.rows, self.fdata, self.idata, model.dispersion,
+                                  self.method, sc.dt_s, self.obs_src, self.obs, self.status, self.counts, self.seen,
+                                  self.k)
         self.was_reset = False
 
     @property
@@ -145,15 +147,13 @@ class _Aircraft:
         then the observations at the new state."""
         if not self.was_reset:      # was a KeyError, or in the vector env rewards against references of 0
             raise gym.error.ResetNeeded("call reset() before step(): the episode's start and references are set there")
-        a = np.asarray(action, dtype=float)
+        a = np.asarray(action, dtype=float)       # float64 of the call's declared dimensions (not checked there)
         if a.shape != self.a_shape:
             if self.n != 1 or a.shape != self.a_shape[1:]:       # was any shape of that size: (k, n) scrambled
                 raise ValueError(f"an action of shape {a.shape}; expected {self.a_shape}: the actions {self.actions} "
                                  f"(columns) of {self.n} aircraft (rows)")
             a = a.reshape(self.a_shape)
-        flags = self.kernel(self.x, a, self.a_index, self.rows, self.fdata, self.idata, self.model.dispersion,
-                            self.method, self.sc.dt_s, self.obs_src, self.obs, self.status, self.counts, self.seen,
-                            self.k)
+        flags = self.call(a)
         if flags:
             bad = np.flatnonzero(self.status)
             if flags & ENV_ACTION_NOT_FINITE:

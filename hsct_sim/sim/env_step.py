@@ -2,7 +2,7 @@
 
 An environment step, under the sampling contract of :mod:`hsct_sim.control.interface`, holds the action a_k
 over [t_k, t_k + dt) and returns what a law would see at step k+1: the state x_{k+1} and the outputs computed
-at x_{k+1} with a_k held.  :func:`env_step_kernel` does both for every aircraft in one call: the commanded
+at x_{k+1} with a_k held.  :func:`env_step_call` does both for every aircraft in one call: the commanded
 inputs (the action in its inputs, the others held) limited to their travel, the step taken
 (:func:`hsct_sim.sim.fixed_step.advance_aircraft`, Euler or RK4), the model evaluated at the new state with
 the same inputs, and the observed signals gathered.  The inputs, wind and gust go in and out of the rows of
@@ -14,7 +14,7 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-from ..core.compiled import serial_and_parallel
+from ..core.compiled import bound_call, serial_and_parallel
 from ..vehicle.model_kernel import (
     MH_INPUT_LIMITS,
     MH_N_OUTPUTS,
@@ -41,8 +41,8 @@ ENV_STEP_FAILED, ENV_ACTION_NOT_FINITE = 1, 2
 ENV_NO_EVALUATION = -3
 
 
-def _env_step(x, action, a_index, rows, fdata, idata, dispersion, method, dt_s, obs_src, obs, status, counts, seen,
-              steps):
+def _env_step(x, a_index, rows, fdata, idata, dispersion, method, dt_s, obs_src, obs, status, counts, seen, steps,
+              action):
     """Step each aircraft ``x`` (n, n_states) with its row of ``rows``' commanded inputs, ``action`` (n, n_actions)
     in the inputs ``a_index``; then ``obs`` (n, len(obs_src)) holds the signals at the new state: ``obs_src[i]``
     a state index, or n_states plus an output column.  ``status`` (n,): 0, or the aircraft's failure
@@ -97,14 +97,16 @@ def _env_step(x, action, a_index, rows, fdata, idata, dispersion, method, dt_s, 
     return (ENV_STEP_FAILED if failed else 0) | (ENV_ACTION_NOT_FINITE if not_finite else 0)
 
 
-_SIGNATURE = ("int64(float64[:, ::1], float64[:, :], int64[:], float64[:, ::1], float64[:], int64[:], float64[:, :], int64, "
-              "float64, int64[:], float64[:, ::1], int64[:], int64[:, :], float64[:, :, :], int64[:])")
+_SIGNATURE = ("int64(float64[:, ::1], int64[:], float64[:, ::1], float64[:], int64[:], float64[:, :], int64, float64, "
+              "int64[:], float64[:, ::1], int64[:], int64[:, :], float64[:, :, :], int64[:], float64[:, :])")
 env_step_serial, env_step_parallel = serial_and_parallel(_SIGNATURE, _env_step, "env_step")
 
 
-def env_step_kernel(n_aircraft: int, idata):
-    """The compiled :func:`_env_step` for ``n_aircraft`` of the vehicle ``idata`` packs (over the cores from
-    :data:`PARALLEL_FROM_AIRCRAFT`), to be
-    called directly once a step: ``kernel(x, action, a_index, rows, fdata, idata, dispersion, method, dt_s, obs_src,
-    obs, status, counts, seen, steps)``."""
-    return for_vehicle(env_step_parallel if n_aircraft >= PARALLEL_FROM_AIRCRAFT else env_step_serial, idata).compiled()
+def env_step_call(x, a_index, rows, fdata, idata, dispersion, method, dt_s, obs_src, obs, status, counts, seen,
+                  steps):
+    """The compiled :func:`_env_step` for the aircraft ``x`` of the vehicle ``idata`` packs (over the cores from
+    :data:`PARALLEL_FROM_AIRCRAFT` aircraft) with these arrays, which it updates in place: ``call(action)`` once a
+    step, ``action`` a float64 array (n, n_actions); returns the ``ENV_*`` bits."""
+    kernel = env_step_parallel if x.shape[0] >= PARALLEL_FROM_AIRCRAFT else env_step_serial
+    return bound_call(for_vehicle(kernel, idata).compiled(), x, a_index, rows, fdata, idata, dispersion, method, dt_s,
+                      obs_src, obs, status, counts, seen, steps)
