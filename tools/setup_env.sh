@@ -34,9 +34,11 @@ if [ ! -x "$VENV/bin/python" ]; then
 fi
 PY="$VENV/bin/python"
 PIP=("$PY" -m pip --disable-pip-version-check)
+# Installs with --no-compile: pip byte-compiles every module it installs (Ray's, pyarrow's, ... thousands), on the
+# cores the kernels' compile and hsct_msgs' build need; Python compiles the few a run imports, once, when first imported.
 
 say "installing hsct_sim (editable) and its dependencies"
-"${PIP[@]}" install -q -e "$REPO"
+"${PIP[@]}" install --no-compile -q -e "$REPO"
 # The physics kernels compile once per machine and version of the source: here, once, rather than in
 # every node process a launch or the tests start together (minutes when they all compile at once).
 # The Reference H's serial builds: what a run or a launch calls (the parallel ones compile at a large batch's first call).
@@ -47,11 +49,11 @@ KERNELS=$!
 EXTRAS=test,bench,campaign,gym
 [ "$ROS" = 1 ] && EXTRAS=$EXTRAS,ros
 say "installing the extras: $EXTRAS"
-"${PIP[@]}" install -q -e "$REPO[$EXTRAS]"
+"${PIP[@]}" install --no-compile -q -e "$REPO[$EXTRAS]"
 
 if [ "$ROS" = 1 ]; then
   say "installing the build tools of the interface packages"
-  "${PIP[@]}" install -q -r "$REPO/hsct_msgs_py/build-requirements.txt"
+  "${PIP[@]}" install --no-compile -q -r "$REPO/hsct_msgs_py/build-requirements.txt"
 
   # Rebuild hsct_msgs only when its sources changed (hash stamp in the environment).
   hash_of() { (cd "$1" && find . -path ./compat -prune -o -type f \( -name '*.msg' -o -name '*.srv' -o -name 'CMakeLists.txt' \
@@ -65,7 +67,7 @@ if [ "$ROS" = 1 ]; then
       return
     fi
     say "building $3 from $src (ament_cmake + rosidl_generate_interfaces into $VENV)"
-    "${PIP[@]}" install -q --no-build-isolation --no-deps --force-reinstall "$src"
+    "${PIP[@]}" install --no-compile -q --no-build-isolation --no-deps --force-reinstall "$src"
     mkdir -p "$(dirname "$stamp")"
     echo "$h" > "$stamp"
   }
