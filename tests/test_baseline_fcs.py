@@ -5,6 +5,7 @@ surface, and the law holds and follows commands on the nonlinear model."""
 from __future__ import annotations
 
 import json
+import math
 import subprocess
 import sys
 from pathlib import Path
@@ -21,7 +22,14 @@ from hsct_sim.campaign.database import database as sweep_database
 from hsct_sim.campaign.runner import execute_batch
 from hsct_sim.campaign.spec import parse_campaign
 from hsct_sim.campaign.sweep import point_model
-from hsct_sim.control.baseline_fcs import GAINS, STATES, baseline_fcs, gains_at_weight, load_schedule
+from hsct_sim.control.baseline_fcs import (
+    GAINS,
+    PITCH_COMMAND_SHARE,
+    STATES,
+    baseline_fcs,
+    gains_at_weight,
+    load_schedule,
+)
 from hsct_sim.control.interface import LawSetup
 from hsct_sim.core.config_io import config_dir
 from hsct_sim.sim.scenario import load_scenario, run_scenario
@@ -223,6 +231,41 @@ def test_anti_windup_keeps_the_attitude_integral_bounded_at_a_saturated_stabiliz
     assert st["z_theta_degs"][1] == pytest.approx(0.1 * (round(5.0 / dt) - rate_steps) * dt, rel=1e-9)
 
 
+def test_the_pitch_command_model_slews_the_pilots_step_at_its_share_of_the_stabilizers_rate():
+    """A 1 deg/s pitch-rate step at a grid point (Mach 1.2, 30,000 ft: M01's k_q exactly): the loop's q_cmd climbs
+    by the same increment each step, the one at which k_q q_cmd moves the stabilizer at half its rate, until it
+    lands on 1 deg/s; with the model opened (share inf) it is 1 deg/s from the first step, with no pilot command 0
+    throughout; a share that is not positive is refused."""
+    setup = load_scenario("yaw_doublet").law_setup()
+    y = {"alpha_rad": 0.03, "q_rps": 0.0, "theta_rad": 0.03, "beta_rad": 0.0, "p_rps": 0.0, "r_rps": 0.0,
+         "phi_rad": 0.0, "vt_fps": 1200.0, "mach": 1.2, "qbar_psf": 600.0, "altitude_ft": 30000.0}
+    y = {k: np.array([v]) for k, v in y.items()}
+    dt = setup.dt_s
+    k_q = SCHEDULE["table"][0][SCHEDULE["grid"]["mach"].index(1.2)][SCHEDULE["grid"]["h_ft"].index(30000.0)][
+        GAINS.index("k_q")]
+
+    def q_cmd(**params):
+        law = baseline_fcs(setup, **params)
+        st = law.reset(0.0, y, {n: np.array([0.0]) for n in law.inputs})
+        out = []
+        for k in range(40):
+            law(k * dt, y, st)
+            out.append(float(st["q_cmd_dps"][0]))
+        return np.array(out)
+
+    step = {"pitch_command": "step", "pitch_amplitude_dps": 1.0, "pitch_start_s": 0.0}
+    shaped = q_cmd(**step)
+    slew = PITCH_COMMAND_SHARE * SCHEDULE["rate_limits_dps"]["DSTAB"] / abs(k_q) * dt     # deg/s a step
+    n = int(1.0 // slew)
+    np.testing.assert_allclose(np.diff(np.r_[0.0, shaped[:n]]), slew, rtol=1e-12)
+    assert 0.0 < 1.0 - shaped[n - 1] <= slew and np.all(shaped[n:] == 1.0)
+    assert np.all(q_cmd(**step, pitch_command_share=math.inf) == 1.0)
+    assert np.all(q_cmd() == 0.0)
+    for bad in (0.0, -0.5, math.nan):
+        with pytest.raises(ValueError, match="pitch_command_share"):
+            baseline_fcs(setup, pitch_command_share=bad)
+
+
 def test_pitch_rate_command_then_attitude_hold_and_mach_hold_on_the_nonlinear_model():
     """A 1 deg/s pitch-rate pulse of 2 s at the report's check case raises the attitude 2 deg and holds it; the
     autothrottle holds Mach; no lateral motion appears."""
@@ -285,9 +328,11 @@ def test_roll_rate_command_then_bank_hold_coordinated_at_supersonic_cruise():
 
 @pytest.mark.slow
 def test_the_compiled_loop_flies_the_law_as_its_python_path_does():
-    """The compiled law inside the compiled loop and called from Python each step: the same run, to the bit."""
+    """The compiled law inside the compiled loop and called from Python each step: the same run, to the bit (the
+    pitch doublet through the command model too)."""
     sc = load_scenario("yaw_doublet")
-    law = baseline_fcs(sc.law_setup(), roll_command="doublet", roll_amplitude_dps=5.0)
+    law = baseline_fcs(sc.law_setup(), roll_command="doublet", roll_amplitude_dps=5.0, pitch_command="doublet",
+                       pitch_amplitude_dps=1.0)
     a = run_scenario(sc, controller=law)
     b = run_scenario(sc, controller=PythonPath(law))
     assert np.array_equal(a.states, b.states) and np.array_equal(a.inputs, b.inputs)

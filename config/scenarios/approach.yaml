@@ -7,8 +7,9 @@ provenance: "Landing configuration as the report defines its inputs (table 3.3):
   2, 7, 8 3 deg). Condition: refh-public-facts.md 6.3's approach case (384,862 lb, CL 0.55, about 288 ft/s), at
   1,500 ft on a -3 deg flight path [E]. Initial state and controls: `hsct-sim trim --scenario approach --mach 0.26
   --h-ft 1500 --gamma-deg -3 --psi-deg 0` (report_level trim; CL 0.553, alpha 11.49 deg). The law's weight is the
-  aircraft's; the doublet (2 deg/s, 1 s each way from t = 1 s) is an engineering choice: at 3 deg/s the
-  stabilizer's 20 deg/s rate limit still drives the attitude hold into a limit cycle (README, baseline FCS)."
+  aircraft's; the doublet (2 deg/s, 1 s each way from t = 1 s) is an engineering choice (a 3 deg/s one, which
+  drove the attitude hold into a limit cycle before the law's pitch command model, settles too: README, baseline
+  FCS)."
 vehicle: refh
 mass: {mass_set: MFC, autowt: true, autocg: true}
 flags: {rigid: false, tlimit: true, rotation: false, dryden: false}

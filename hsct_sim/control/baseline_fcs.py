@@ -6,6 +6,7 @@ inputs held at engagement; the gearing is the vehicle's trim gearing, report sec
 stabilizer with its elevator geared DELEV = 2 DSTAB, the speed channel the four throttles together)::
 
     pitch (pitch-rate command, attitude hold):   theta_ref' = q_cmd,   z_theta' = theta - theta_ref
+        q_cmd' = the pilot's command q_pilot slewed at |q_cmd'| <= share R_pitch / |k_q|   (the command model)
         delta_pitch = -(k_alpha (alpha - alpha0) + k_q (q - q_cmd) + k_theta (theta - theta_ref) + k_ztheta z_theta)
     roll and yaw (roll-rate command, bank hold; yaw damper with washout and turn coordination):
         phi_ref' = p_cmd,   r_c = (g / VT) sin(phi) cos(theta)          (the coordinated turn's yaw rate)
@@ -31,6 +32,25 @@ the approach ran the attitude error up against a rate-limited stabilizer into a 
 ``pitch_command`` and ``roll_command`` (``step``, ``doublet`` or ``pulse``, with amplitude deg/s, start and width s
 after engagement) give doublet and step responses; none: hold.
 
+The command model: the loop follows not the pilot's pitch-rate command but ``q_cmd`` (state ``q_cmd_dps``), which
+moves toward it at a pitch acceleration of at most ``share R_pitch / |k_q|`` deg/s^2 (R_pitch the pitch channel's
+rate, deg/s; k_q the scheduled pitch-rate gain, deg per deg/s, at the current Mach and altitude;
+``pitch_command_share``, default 1/2), so the command's direct path k_q q_cmd moves the stabilizer at no more than
+that share of its rate and leaves the rest to the feedback's answer (on the approach, share 0.7 rate-limits 8 % of the
+steps of a 3 deg/s doublet, 0.8 21 % and leaves 72 % of the peak pitch rate a short-period period after it).  Why:
+unshaped, a pilot step of dq asks the stabilizer for a jump of k_q dq at once.  On the approach (95 psf, k_q -2.7
+deg/(deg/s)) a 3 deg/s doublet's reversal asked for 16 deg, the rate-limited stabilizer lagged the loop into a
+sustained limit cycle (rate-limited 59 % of the steps, 0.8 deg/s still at 20 s); slewed at 3.7 deg/s^2 it is
+rate-limited 0.6 % of the steps and settles.  Why a slew rather than a linear prefilter: a linear filter's output rate
+grows with the command's amplitude, so no one time constant keeps every command within the rate (on the approach a
+first-order prefilter settles the 3 deg/s doublet from about 0.4 s, which cuts the 2 deg/s doublet's peak pitch rate
+to about 80 %, where the slew flies 97 % of it); the slew leaves small and slow commands as they are.  Its cost: a
+doublet whose reversal (twice the amplitude over the slew rate) outlasts its half is flown lopsided, and the attitude
+hold keeps the attitude where the shaped command leaves it (1.2 deg up after the approach's 2 deg/s doublet).
+``pitch_command_share=inf``: no command model (the pilot's step reaches the loop as a step, as CAP's definition
+wants).  With no pilot command q_cmd stays 0 and the law is what it was without the model, to the bit; at a trim the
+model is no state of the linearized loop (the closed-loop poles are the feedback's).  The roll command is not shaped.
+
 Signs follow the data: trailing edge down stabilizer and elevator pitch the nose down, the lateral gearing's positive
 (left flaperons down) rolls right, the rudder's positive (trailing edge left) yaws left; the LQR gains carry them.
 """
@@ -54,12 +74,13 @@ GAINS = ("k_alpha", "k_q", "k_theta", "k_ztheta",
 SIGNALS = ("alpha_rad", "q_rps", "theta_rad", "beta_rad", "p_rps", "r_rps", "phi_rad", "vt_fps", "mach", "qbar_psf",
            "altitude_ft")
 _A, _Q, _TH, _B, _P, _R, _PHI, _VT, _M, _QBAR, _H = range(len(SIGNALS))
-#: Internal states: the channels' last deflections ``d_<channel>_deg`` carry the rate limits, ``lo_``/``hi_`` their
-#: travel from the inputs held at engagement (each input's own limits divided by its gearing).
+#: Internal states: ``q_cmd_dps`` the command model's pitch-rate command (the one the loop follows), the channels'
+#: last deflections ``d_<channel>_deg`` carry the rate limits, ``lo_``/``hi_`` their travel from the inputs held at
+#: engagement (each input's own limits divided by its gearing).
 STATES = (("t_engage_s", "alpha0_deg", "theta_ref_deg", "z_theta_degs", "phi_ref_deg", "r_lp_dps", "speed_ref",
-           "z_speed_fts") + tuple(f"d_{c}_deg" for c in CHANNELS) + tuple(f"lo_{c}_deg" for c in CHANNELS)
+           "z_speed_fts", "q_cmd_dps") + tuple(f"d_{c}_deg" for c in CHANNELS) + tuple(f"lo_{c}_deg" for c in CHANNELS)
           + tuple(f"hi_{c}_deg" for c in CHANNELS))
-_TE, _A0, _THR, _ZTH, _PHR, _RLP, _SREF, _ZV, _D0 = range(9)
+_TE, _A0, _THR, _ZTH, _PHR, _RLP, _SREF, _ZV, _QCM, _D0 = range(10)
 _LO, _HI = _D0 + len(CHANNELS), _D0 + 2 * len(CHANNELS)
 _U0 = _D0 + 3 * len(CHANNELS)
 COMMAND_KINDS = {"none": 0.0, "step": 1.0, "doublet": 2.0, "pulse": 3.0}
@@ -69,7 +90,10 @@ RHO0_SLUG_FT3 = 0.0023769          # sea-level standard density (1962 Standard A
 KT_PER_FPS = 1.0 / 1.6878098571    # knots per ft/s
 # Fixed parameter slots before the channel rates and the gain table.
 _HEAD = ("speed_hold", "washout_s", "z_theta_max", "z_speed_max", "pitch_kind", "pitch_amp_dps", "pitch_t0_s",
-         "pitch_width_s", "roll_kind", "roll_amp_dps", "roll_t0_s", "roll_width_s", "n_mach", "n_h")
+         "pitch_width_s", "roll_kind", "roll_amp_dps", "roll_t0_s", "roll_width_s", "n_mach", "n_h",
+         "pitch_command_share")
+#: The command model's default share of the pitch channel's rate (see the module docstring).
+PITCH_COMMAND_SHARE = 0.5
 
 
 def load_schedule(name_or_path="refh_baseline_schedule") -> dict:
@@ -114,6 +138,7 @@ def _channel_layout(setup: LawSetup, schedule: dict):
 _JIT = {"nogil": True, "error_model": "numpy", "cache": True}
 _NCH = len(CHANNELS)
 _NHEAD = len(_HEAD)
+_SHARE = _HEAD.index("pitch_command_share")
 # After the head: dt (s), the number of driven inputs n, then each input's channel (n) and gearing (n), the channel
 # rates (4, deg/s), the inputs' travel (min n, max n), the grid (Mach, ft) and the gain table.
 _DT, _NIN = _NHEAD, _NHEAD + 1
@@ -151,6 +176,7 @@ def law_init(t, y, u, p, s):
     s[_RLP] = 0.0
     s[_SREF] = _speed(y, p[0])
     s[_ZV] = 0.0
+    s[_QCM] = 0.0
     for c in range(_NCH):
         s[_D0 + c] = 0.0
         s[_LO + c] = -np.inf
@@ -207,7 +233,12 @@ def law_step(t, y, p, s, cmd):
     k = np.empty(len(GAINS))
     _gains_at(p, y[_M], y[_H], k)
     te = t - s[_TE]
-    q_cmd = _command(p[4], p[5], p[6], p[7], te)
+    # the command model (module docstring); updated before it is read, so that at a trim, where nothing slews it,
+    # it is no state of the linearized loop (as d_<channel>_deg) and theta_ref_deg stays a held reference
+    q_accel_dps2 = p[_SHARE] * p[_LAYOUT + 2 * int(p[_NIN])] / abs(k[1])
+    to_go_dps = _command(p[4], p[5], p[6], p[7], te) - s[_QCM]
+    s[_QCM] += min(max(to_go_dps, -q_accel_dps2 * dt), q_accel_dps2 * dt)
+    q_cmd = s[_QCM]
     p_cmd = _command(p[8], p[9], p[10], p[11], te)
     alpha, q, theta = y[_A] * DEG_PER_RAD, y[_Q] * DEG_PER_RAD, y[_TH] * DEG_PER_RAD
     beta, pr, r, phi = y[_B] * DEG_PER_RAD, y[_P] * DEG_PER_RAD, y[_R] * DEG_PER_RAD, y[_PHI] * DEG_PER_RAD
@@ -276,20 +307,25 @@ def gains_at_weight(schedule: dict, weight_lbf: float | None) -> np.ndarray:
 
 
 def parameters(setup: LawSetup, schedule: dict, speed_hold="mach", pitch=("none", 0.0, 1.0, 1.0),
-               roll=("none", 0.0, 1.0, 1.0), holds: bool = True, weight_lbf: float | None = None) -> np.ndarray:
+               roll=("none", 0.0, 1.0, 1.0), holds: bool = True, weight_lbf: float | None = None,
+               pitch_command_share: float = PITCH_COMMAND_SHARE) -> np.ndarray:
     """The compiled law's parameter array: head (:data:`_HEAD`), the step dt (s) and the number of driven inputs,
     each input's channel and gearing, the channel rates (deg/s), the driven inputs' travel (min then max, their
     units), the grid (Mach, ft) and the gain table at the weight (:func:`gains_at_weight`; Mach, altitude, gain;
     C order)."""
     if speed_hold not in SPEED_HOLDS:
         raise ValueError(f"speed_hold must be one of {list(SPEED_HOLDS)}, got {speed_hold!r}")
+    share = float(pitch_command_share)
+    if not share > 0.0:
+        raise ValueError(f"pitch_command_share must be a positive share of the stabilizer's rate (inf: no command "
+                         f"model), got {pitch_command_share!r}")
     names, chan, gain, rates = _channel_layout(setup, schedule)
     idx = setup.index(names)
     machs, hs = schedule["grid"]["mach"], schedule["grid"]["h_ft"]
     head = [SPEED_HOLDS[speed_hold], float(schedule["yaw_washout_s"]),
             float(schedule["integrator_limits"]["z_theta_degs"]), float(schedule["integrator_limits"]["z_speed_fts"])]
     head += _command_params(*pitch, "pitch_command") + _command_params(*roll, "roll_command")
-    head += [len(machs), len(hs), float(setup.dt_s), len(names)]
+    head += [len(machs), len(hs), share, float(setup.dt_s), len(names)]
     table = gains_at_weight(schedule, weight_lbf)
     if not holds:
         table[..., [GAINS.index(g) for g in HOLD_GAINS]] = 0.0
@@ -301,14 +337,15 @@ def baseline_fcs(setup: LawSetup, schedule: str = "refh_baseline_schedule", spee
                  holds: bool = True, pitch_command: str = "none", pitch_amplitude_dps: float = 0.0,
                  pitch_start_s: float = 1.0, pitch_width_s: float = 1.0, roll_command: str = "none",
                  roll_amplitude_dps: float = 0.0, roll_start_s: float = 1.0, roll_width_s: float = 1.0,
-                 weight_lbf: float | None = None) -> CompiledLaw:
+                 weight_lbf: float | None = None, pitch_command_share: float = PITCH_COMMAND_SHARE) -> CompiledLaw:
     """The baseline FCS for a vehicle's setup: the gain schedule (a name in config/fcs or a path), the aircraft's
     gross weight ``weight_lbf`` (the gains linear in it between the schedule's weights, clamped; None: the
     schedule's lightest, M01), the autothrottle's hold (``mach`` or ``keas``), ``holds`` (False: the attitude,
-    bank and speed holds opened, the rate, alpha and sideslip feedback alone), and the pilot's pitch- and
+    bank and speed holds opened, the rate, alpha and sideslip feedback alone), the pilot's pitch- and
     roll-rate commands (``none``, ``step``, ``doublet``, ``pulse``; amplitude deg/s, start s after engagement,
-    width s).  Flat parameters, so a campaign spec, the command line (``--param``) and the controller node
-    (``law_params.*``) set them alike."""
+    width s), and the pitch command model's share of the stabilizer's rate ``pitch_command_share`` (> 0; inf: no
+    command model; module docstring).  Flat parameters, so a campaign spec, the command line (``--param``) and the
+    controller node (``law_params.*``) set them alike."""
     if not isinstance(holds, bool):
         raise ValueError(f"holds must be true or false, got {holds!r}")
     sched = load_schedule(schedule)
@@ -318,4 +355,4 @@ def baseline_fcs(setup: LawSetup, schedule: str = "refh_baseline_schedule", spee
                        parameters(setup, sched, speed_hold,
                                   (pitch_command, pitch_amplitude_dps, pitch_start_s, pitch_width_s),
                                   (roll_command, roll_amplitude_dps, roll_start_s, roll_width_s), holds,
-                                  weight_lbf))
+                                  weight_lbf, pitch_command_share))
