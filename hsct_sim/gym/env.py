@@ -114,10 +114,14 @@ class _Aircraft:
         self.status = np.full(self.n, ENV_NO_EVALUATION, np.int64)
         self.counts, self.seen = kd.scratch(self.n)
         self.k = np.zeros(self.n, np.int64)
-        self.call = env_step_call(self.x, self.a_index, self.rows, self.fdata, self.idata, model.dispersion,
-                                  self.method, sc.dt_s, self.obs_src, self.obs, self.status, self.counts, self.seen,
-                                  self.k)
-        self.was_reset = False
+        self._stepped = env_step_call(self.x, self.a_index, self.rows, self.fdata, self.idata, model.dispersion,
+                                      self.method, sc.dt_s, self.obs_src, self.obs, self.status, self.counts,
+                                      self.seen, self.k)
+        self.call = self._not_reset      # reset() binds the step: no check a step for what happens once
+
+    @staticmethod
+    def _not_reset(_action):             # was a KeyError, or in the vector env rewards against references of 0
+        raise gym.error.ResetNeeded("call reset() before step(): the episode's start and references are set there")
 
     @property
     def u(self) -> np.ndarray:
@@ -140,13 +144,11 @@ class _Aircraft:
             src = self.sources[o]
             self.obs[idx, i] = x[:, src] if isinstance(src, int) else outputs[src]
         self.ref[idx] = self.obs[idx]
-        self.was_reset = True
+        self.call = self._stepped
 
     def step(self, action) -> None:
         """Hold ``action`` (n, n_actions) over the step (limited to the travel): one compiled call; ``obs`` is
         then the observations at the new state."""
-        if not self.was_reset:      # was a KeyError, or in the vector env rewards against references of 0
-            raise gym.error.ResetNeeded("call reset() before step(): the episode's start and references are set there")
         a = np.asarray(action, dtype=float)       # float64 of the call's declared dimensions (not checked there)
         if a.shape != self.a_shape:
             if self.n != 1 or a.shape != self.a_shape[1:]:       # was any shape of that size: (k, n) scrambled
@@ -183,6 +185,7 @@ class HsctEnv(gym.Env):
         self._air = _Aircraft(1, scenario, observations, actions, task or hold_task(), perturb_rps)
         self.observation_space, self.action_space = _spaces(self._air)
         self._ref = {}
+        self._obs = self._air.obs[0]            # a view: the kernel writes the observations in place
 
     def reset(self, *, seed=None, options=None):
         super().reset(seed=seed)
@@ -192,12 +195,11 @@ class HsctEnv(gym.Env):
         return air.obs[0].copy(), {}
 
     def step(self, action):
-        air = self._air
+        air, obs = self._air, self._obs
         air.step(action)
-        obs = air.obs[0]
         named = dict(zip(air.observations, obs.tolist()))
-        task = air.task
-        return (obs.copy(), float(task.reward(named, self._ref)), bool(task.terminated(named, self._ref)),
+        task, ref = air.task, self._ref
+        return (obs.copy(), float(task.reward(named, ref)), bool(task.terminated(named, ref)),
                 bool(air.k[0] >= task.max_steps), {})
 
 
