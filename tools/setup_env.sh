@@ -34,8 +34,8 @@ if [ ! -x "$VENV/bin/python" ]; then
 fi
 PY="$VENV/bin/python"
 PIP=("$PY" -m pip --disable-pip-version-check)
-# Installs with --no-compile: pip byte-compiles every module it installs (Ray's, pyarrow's, ... thousands), on the
-# cores the kernels' compile and hsct_msgs' build need; Python compiles the few a run imports, once, when first imported.
+# Installs with --no-compile: pip byte-compiles the modules it installs one at a time (46 s of the extras' 81 s);
+# compileall does it on every core once the extras are in, beside the interface build (14 s alone on 2 cores).
 
 say "installing hsct_sim (editable) and its dependencies"
 "${PIP[@]}" install --no-compile -q -e "$REPO"
@@ -50,6 +50,10 @@ EXTRAS=test,bench,campaign,gym
 [ "$ROS" = 1 ] && EXTRAS=$EXTRAS,ros
 say "installing the extras: $EXTRAS"
 "${PIP[@]}" install --no-compile -q -e "$REPO[$EXTRAS]"
+say "byte-compiling the installed modules in the background"
+SITE=$("$PY" -c "import sysconfig; print(sysconfig.get_paths()['purelib'])")
+"$PY" -m compileall -q -j 0 "$SITE" >/dev/null 2>&1 &
+BYTECODE=$!
 
 if [ "$ROS" = 1 ]; then
   say "installing the build tools of the interface packages"
@@ -92,6 +96,9 @@ rclpy.shutdown(context=ctx)
 print("[setup_env] rclpy, hsct_msgs and tf2_msgs work")
 PYCHECK
 fi
+# A module that does not compile is the package's own affair (compileall's exit status says so for any); Python
+# compiles what it imports anyway, so only the time is lost.
+wait "$BYTECODE" || say "compileall reported modules it could not byte-compile (they compile when imported)"
 say "waiting for the physics kernels"
 if ! wait "$KERNELS"; then
   cat "$KERNEL_LOG" >&2
