@@ -4,7 +4,8 @@
 
 1. real time at 100 Hz: period jitter of /clock as a subscriber in another process sees it;
 2. free-run at 40 Hz with every topic published every step and recorded by the recorder node:
-   real-time factor, and the fraction of steps the recorder got (also without any subscriber);
+   real-time factor, and the fraction of steps the recorder got (also without any subscriber, and with a
+   second subscriber in this process taking every state message as well);
    its floor, measured alongside: an rclpy publisher of the same messages (bench_recorder.py's, CDR
    encoded up front) doing nothing else, flat out, to the recorder node: what rclpy and DDS allow here;
 3. service latency (client to answer) of trim and linearize.
@@ -116,10 +117,13 @@ def _trigger(b: Bench, name: str) -> str:
     return fut.result().message
 
 
-def free_run(b: Bench, seconds: float) -> dict:
-    """Free-run at 40 Hz, every topic every step, the recorder node recording; a second subscriber too."""
+def free_run(b: Bench, seconds: float, second_subscriber: bool = False) -> dict:
+    """Free-run at 40 Hz, every topic every step, the recorder node recording (as the floor's publisher is);
+    ``second_subscriber``: this process also takes every state message (as FlightState objects, in Python), which
+    on two cores competes with the node and the recorder for them."""
     states = []
-    sub = b.node.create_subscription(FlightState, "state", lambda m: states.append(m.sim_time_s), QOS)
+    sub = (b.node.create_subscription(FlightState, "state", lambda m: states.append(m.sim_time_s), QOS)
+           if second_subscriber else None)
     proc = b.start("dynamics", {"scenario": "yaw_doublet", "real_time_factor": 0.0, "start_paused": True})
     rec = b.start("recorder", {"scenario": "", "out_dir": str(b.tmp / "rec")})
     time.sleep(4.0)                              # nodes up and matched (paused meanwhile)
@@ -135,7 +139,8 @@ def free_run(b: Bench, seconds: float) -> dict:
     b.spin(1.0)
     b.stop(rec)
     b.stop(proc)
-    b.node.destroy_subscription(sub)
+    if sub is not None:
+        b.node.destroy_subscription(sub)
     from hsct_sim.recording import read_log
     bag = read_log(next((b.tmp / "rec").glob("*_bag")))
     recorded = sum(1 for m in bag.messages if m.topic == "/hsct/state")
@@ -143,7 +148,7 @@ def free_run(b: Bench, seconds: float) -> dict:
     # CPU time (all threads, DDS's too) per step: what the machine's load does not change much.
     return {"wall_s": wall, "sim_s": t_end, "real_time_factor": t_end / wall,
             "published_steps": published, "recorded_fraction": recorded / published,
-            "bench_subscriber_fraction": len(set(states)) / published,
+            "bench_subscriber_fraction": len(set(states)) / published if second_subscriber else None,
             "node_cpu_us_per_step": cpu[0] / published * 1e6, "recorder_cpu_us_per_step": cpu[1] / published * 1e6}
 
 
@@ -208,6 +213,8 @@ def main(argv=None) -> int:
         try:
             results = {"real_time_100hz": real_time_jitter(b, args.seconds),
                        "free_run_40hz_recorded": free_run(b, args.seconds),
+                       # the quick run checks that the script starts: the same function, once
+                       "free_run_40hz_recorded_and_subscribed": None if args.quick else free_run(b, args.seconds, True),
                        "free_run_40hz_unobserved": free_run_unobserved(b, args.seconds),
                        "publisher_floor_recorded": publisher_floor(b, args.seconds),
                        "service_latency": service_latency(b, args.calls)}
@@ -222,8 +229,12 @@ def main(argv=None) -> int:
           f"max {rt['abs_jitter_ms_max']:.3f} ms; real-time factor {rt['real_time_factor']:.4f}")
     print(f"free-run, 40 Hz, every topic every step, recorded: real-time factor {fr['real_time_factor']:.1f}x "
           f"({fr['sim_s']:.1f} sim s in {fr['wall_s']:.1f} wall s); recorder got {fr['recorded_fraction']:.1%} of the "
-          f"steps, a second subscriber {fr['bench_subscriber_fraction']:.1%}; CPU a step: node "
-          f"{fr['node_cpu_us_per_step']:.0f} us, recorder {fr['recorder_cpu_us_per_step']:.0f} us")
+          f"steps; CPU a step: node {fr['node_cpu_us_per_step']:.0f} us, recorder {fr['recorder_cpu_us_per_step']:.0f} us")
+    fs = results["free_run_40hz_recorded_and_subscribed"]
+    if fs:
+        print(f"  the same with this process also taking every state message in Python: {fs['real_time_factor']:.1f}x; "
+              f"recorder got {fs['recorded_fraction']:.1%}, this subscriber {fs['bench_subscriber_fraction']:.1%}; CPU "
+              f"a step: node {fs['node_cpu_us_per_step']:.0f} us, recorder {fs['recorder_cpu_us_per_step']:.0f} us")
     print(f"free-run, 40 Hz, no subscriber: real-time factor {fu['real_time_factor']:.1f}x "
           f"({fu['sim_s']:.1f} sim s in {fu['wall_s']:.1f} wall s)")
     fl = results["publisher_floor_recorded"]

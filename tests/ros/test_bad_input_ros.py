@@ -90,7 +90,10 @@ def test_a_node_that_missed_an_older_one_at_start_yields_when_it_sees_it(nodes, 
     try:
         end = time.monotonic() + 30
         while late.duplicate is None:
-            assert time.monotonic() < end, "the watch never saw the older recorder"
+            # failed once in a fresh CI (modules not yet byte-compiled, the machine loaded): say what the older was doing
+            assert time.monotonic() < end, (f"the watch never saw the older recorder (its exit status {first.poll()}; "
+                                            f"nodes of the graph {late.get_node_names_and_namespaces()}):\n"
+                                            + nodes.log(first)[-2000:])
             client.spin(0.2)
             late._watch_duplicates()
         assert shutdown.SIGNALS.event.is_set() and "started before this one" in late.duplicate, late.duplicate
