@@ -66,6 +66,7 @@ from ..core.units import DEG_PER_RAD, FT_M, G0_MPS2
 from .interface import CompiledLaw, LawSetup
 
 CHANNELS = ("pitch", "roll", "yaw", "speed")
+_PITCH = CHANNELS.index("pitch")
 #: The schedule's gains, in this order (deflection deg per unit of the state named after ``k_``; z: integrals).
 GAINS = ("k_alpha", "k_q", "k_theta", "k_ztheta",
          "k_lat_beta", "k_lat_p", "k_lat_r", "k_lat_phi",
@@ -215,10 +216,15 @@ def _gains_at(p, mach, h, k):
 
 
 @numba.njit(**_JIT)
+def _rate_dps(p, c):
+    """Channel c's rate limit, deg/s of its deflection."""
+    return p[_LAYOUT + 2 * int(p[_NIN]) + c]
+
+
+@numba.njit(**_JIT)
 def _limit(c, want, p, s):
     """The channel's deflection after its rate and travel limits, and +1/-1/0: limited high/low/not."""
-    n_in = int(p[_NIN])
-    rate = p[_LAYOUT + 2 * n_in + c] * p[_DT]
+    rate = _rate_dps(p, c) * p[_DT]
     prev = s[_D0 + c]
     d = min(max(want, prev - rate), prev + rate)
     d = min(max(d, s[_LO + c]), s[_HI + c])
@@ -235,7 +241,7 @@ def law_step(t, y, p, s, cmd):
     te = t - s[_TE]
     # the command model (module docstring); updated before it is read, so that at a trim, where nothing slews it,
     # it is no state of the linearized loop (as d_<channel>_deg) and theta_ref_deg stays a held reference
-    q_accel_dps2 = p[_SHARE] * p[_LAYOUT + 2 * int(p[_NIN])] / abs(k[1])
+    q_accel_dps2 = p[_SHARE] * _rate_dps(p, _PITCH) / abs(k[1])
     to_go_dps = _command(p[4], p[5], p[6], p[7], te) - s[_QCM]
     s[_QCM] += min(max(to_go_dps, -q_accel_dps2 * dt), q_accel_dps2 * dt)
     q_cmd = s[_QCM]
