@@ -230,3 +230,22 @@ def test_a_wind_in_si_that_is_no_list_of_finite_numbers_is_refused_naming_its_ke
     from hsct_sim.core.wind import wind_history_from_dict
     with pytest.raises(DataFileError, match=words):
         wind_history_from_dict({"provenance": "test", "time_s": [0.0, 10.0], "north_mps": values}, "hostile.yaml")
+
+
+def test_run_params_without_a_controller_go_to_the_scenarios_own_law_or_are_refused(tmp_path, capsys):
+    """Were dropped without a word: `hsct-sim run approach --param pitch_command_share=-1` flew the scenario's law
+    with its own parameters, exit 0.  Now they go over the scenario's own law's (the refusal of -1 shows they reach
+    it), and a scenario with no law for them is refused naming the parameters."""
+    assert main(["run", "approach", "--out", str(tmp_path), "--param", "pitch_command_share=-1"]) == 2
+    assert "pitch_command_share must be a positive share of the stabilizer's rate" in capsys.readouterr().err
+    assert main(["run", "yaw_doublet", "--out", str(tmp_path), "--param", "k_phi=1"]) == 2
+    assert "--param ['k_phi']: scenario 'yaw_doublet' names no law" in capsys.readouterr().err
+    assert not any(tmp_path.iterdir())                      # refused before anything was flown or written
+
+
+@pytest.mark.parametrize("share", ["yes", True, [1], 0.0, -0.5, math.nan])
+def test_the_pitch_command_models_share_must_be_a_positive_number(scenario, share):
+    """Text was float()'s bare "could not convert string to float: 'yes'", naming neither parameter nor value."""
+    from hsct_sim.control.baseline_fcs import baseline_fcs
+    with pytest.raises(ValueError, match=r"pitch_command_share must be a positive share .* got"):
+        baseline_fcs(scenario.law_setup(), pitch_command_share=share)

@@ -38,7 +38,7 @@ class RunReport:
 
 
 def run_and_report(scenario_name: str, out_dir, methods=None, rerun: str | None = None,
-                   progress=None, record_every: int = 1, controller=None) -> RunReport:
+                   progress=None, record_every: int = 1, controller=None, params=None) -> RunReport:
     """Simulate with each integrator in ``methods`` (default: the scenario's own); return the summary.
 
     Every run is also logged: an MCAP bag per integrator (what the nodes would have published,
@@ -49,11 +49,17 @@ def run_and_report(scenario_name: str, out_dir, methods=None, rerun: str | None 
     written like a whole run, and the report says where and why it stopped.  ``progress`` (optional): a
     callable method -> the ``progress`` callback of :func:`hsct_sim.sim.simulation.simulate`;
     ``record_every``: keep every n-th step only (a long run's memory); ``controller``: (law
-    "package.module:Factory", its parameters) flown instead of the scenario's own.
+    "package.module:Factory", its parameters) flown instead of the scenario's own; ``params``: parameters given
+    over those of the scenario's own law (its ``controller:`` section).
     """
     scenario = load_scenario(scenario_name)
     if controller is not None:
         scenario.law, scenario.pitch_program = controller, None
+    elif params:
+        if scenario.law is None:        # were dropped without a word: the scenario's own flight flown as it was
+            raise ValueError(f"--param {sorted(params)}: scenario {scenario_name!r} names no law (controller: "
+                             "section) for them; name one with --controller MODULE:FACTORY")
+        scenario.law = (scenario.law[0], {**scenario.law[1], **params})
     law = scenario.controller()                  # a law that cannot be made is an error before any run
     methods = methods or (scenario.method,)
     out = Path(out_dir)

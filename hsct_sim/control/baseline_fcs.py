@@ -321,7 +321,10 @@ def parameters(setup: LawSetup, schedule: dict, speed_hold="mach", pitch=("none"
     C order)."""
     if speed_hold not in SPEED_HOLDS:
         raise ValueError(f"speed_hold must be one of {list(SPEED_HOLDS)}, got {speed_hold!r}")
-    share = float(pitch_command_share)
+    try:        # text or a boolean was float()'s bare error, naming neither parameter nor value
+        share = math.nan if isinstance(pitch_command_share, bool) else float(pitch_command_share)
+    except (TypeError, ValueError):
+        share = math.nan
     if not share > 0.0:
         raise ValueError(f"pitch_command_share must be a positive share of the stabilizer's rate (inf: no command "
                          f"model), got {pitch_command_share!r}")

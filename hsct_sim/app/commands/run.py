@@ -30,7 +30,8 @@ def add_arguments(parser) -> None:
                         help="fly this control law (hsct_sim.control.interface), e.g. "
                              "hsct_sim.control.attitude_hold:AttitudeHold, instead of the scenario's own")
     parser.add_argument("--param", action="append", default=[], metavar="K=V",
-                        help="a parameter of --controller (repeat; values read as YAML: 1.5, true, [1, 2])")
+                        help="a parameter of --controller, or of the scenario's own law without it (repeat; values "
+                             "read as YAML: 1.5, true, [1, 2])")
     parser.add_argument("--foxglove", nargs="?", type=int, const=8765, default=None, metavar="PORT",
                         help="then stream the run's bag to Foxglove in real time (ws://HOST:PORT, default 8765)")
     parser.add_argument("--foxglove-host", default="127.0.0.1",
@@ -112,7 +113,8 @@ def run(args) -> int:
     report = run_and_report(args.scenario, args.out, tuple(args.method) if args.method else None, args.rerun,
                             progress=(lambda m: ProgressBar(f"run {m}")) if show else None,
                             record_every=args.record_every,
-                            controller=(args.controller, law_params(args.param)) if args.controller else None)
+                            controller=(args.controller, law_params(args.param)) if args.controller else None,
+                            params=None if args.controller else law_params(args.param))
     if report.stopped and show:
         sys.stderr.write("\n")
     print(report.text)
