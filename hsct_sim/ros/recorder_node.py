@@ -59,6 +59,7 @@ READY_LINE = "recorder: ready"
 RESULTS_LINE = "recorder: results written"     # hsct_sim.ros.launcher.RESULTS_LINE: it then writes none itself
 NOT_RECORDED = frozenset({"/rosout", "/parameter_events"})
 DISCOVERY_PERIOD_S = 0.1
+READY_WAIT_WARN_S = 10.0   # wall s: a recorder not ready by then names the streams it has heard nothing from
 # A lagging recorder must not lose what its reader's queue overwrites: measured, 708 to 801 of the check case's 801
 # steps recorded in 4 runs at a load of 5 on 2 cores with the nodes' stream depth (100).  Its own queue holds a whole
 # check case per topic.
@@ -157,7 +158,8 @@ class RecorderNode(ConfiguredNode):
             self.live = LiveServer(port, str(p.get("foxglove_host", "127.0.0.1")))
             self.get_logger().info(f"Foxglove WebSocket server on ws://{self.live.host}:{self.live.port}")
             self.create_timer(1.0, self.live.repeat_latched)      # late clients get vehicle info and static TF
-        self.ready = self._said_ready = False
+        self.ready = self._said_ready = self._ready_wait_warned = False
+        self._ready_wait_start = 0.0
         self._discover()
         self.create_timer(DISCOVERY_PERIOD_S, self._discover)
         self._exec = None
@@ -273,12 +275,41 @@ class RecorderNode(ConfiguredNode):
         if not self.ready:
             self.ready = True
             # The launcher starts the controller once it reads this line, so nothing is missed.
+            self._ready_wait_start = time.monotonic()
             self.create_timer(0.3, self._say_ready_once)
 
     def _say_ready_once(self):
-        if not self._said_ready and self.count_publishers(self.resolve_topic_name("state")) > 0:
+        """Say ready once every topic the simulation streams has delivered a sample: a subscription the graph
+        lists can still be unmatched at the publisher, and a stream's samples before the match are lost (seen: a
+        lockstep run's bag began at 2.2 s of 4 s, the controller started on a ready said too early)."""
+        if self._said_ready:
+            return
+        missing = self._streams_not_heard()
+        if not missing:
             self._said_ready = True
             print(READY_LINE, flush=True)
+        elif time.monotonic() - self._ready_wait_start > READY_WAIT_WARN_S and not self._ready_wait_warned:
+            self._ready_wait_warned = True
+            self.get_logger().warning(f"not ready after {READY_WAIT_WARN_S:g} s: no sample yet of "
+                                      f"{', '.join(missing)}")
+
+    def _streams_not_heard(self) -> list:
+        """The topics the node publishing the state streams that have delivered no sample here yet (the state's own
+        name while no node publishes it); not the inputs applied, which a lockstep node waiting for its first
+        commands does not publish (it repeats the others)."""
+        state = self.resolve_topic_name("state")
+        try:
+            topics = {name for i in self.get_publishers_info_by_topic(state)
+                      for name, _ in self.get_publisher_names_and_types_by_node(i.node_name, i.node_namespace)}
+        except Exception:  # noqa: BLE001 (the node left the graph between the two queries: not ready, ask again)
+            topics = set()
+        if not topics:
+            return [state]
+        waiting = {t for t in topics if t not in self.subscribed and t not in NOT_RECORDED and "/_" not in t}
+        waiting |= {topic for _sub, topic, _type, offset in self.streams.values()
+                    if topic in topics and offset != _NO_SAMPLE and topic not in self.bag.latched
+                    and topic not in self.held}
+        return sorted(waiting - {self.resolve_topic_name("controls/applied")})
 
     def run(self, signals) -> int:
         """Record until a stop signal (hsct_sim.ros.shutdown); :meth:`close` closes the bag."""

@@ -43,7 +43,7 @@ def test_the_baseline_fcs_on_the_nodes_equals_the_library_to_the_bit(nodes, tmp_
     n = len(bag["time_s"])
     lib = simulate(sc.model, sc.x0, InputSchedule(sc.model.input_names, sc.u0), bag["time_s"][-1] - bag["time_s"][0],
                    sc.dt_s, sc.method, controller=PythonPath(law), sensor_names=sc.sensor_names)
-    assert n >= 150
+    assert n >= 150 and bag["time_s"][0] == 0.0, f"{n} steps, t = {bag['time_s'][0]} .. {bag['time_s'][-1]} s"
     assert np.degrees(np.max(np.abs(bag["phi"]))) > 3.0          # the roll doublet flew
     for i, name in enumerate(sc.model.state_names):
         assert np.array_equal(bag[name], lib.states[:n, 0, i]), name
