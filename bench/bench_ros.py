@@ -56,18 +56,29 @@ class Bench:
         import yaml
         path = self.tmp / f"{node}_{time.monotonic_ns()}.yaml"
         path.write_text(yaml.safe_dump({f"/hsct/{node}": {"ros__parameters": params}}))
-        return subprocess.Popen([sys.executable, "-m", f"hsct_sim.ros.{node}_node", "--ros-args", "--params-file",
-                                 str(path)], env=self.env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        with open(path.with_suffix(".log"), "w") as log:
+            proc = subprocess.Popen([sys.executable, "-m", f"hsct_sim.ros.{node}_node", "--ros-args", "--params-file",
+                                     str(path)], env=self.env, stdout=log, stderr=subprocess.STDOUT, text=True)
+        proc.log_path = path.with_suffix(".log")
+        return proc
+
+    @staticmethod
+    def wait_for_line(proc, text: str, timeout_s: float = 60.0) -> None:
+        """Until the node's output has the line ``text`` (RuntimeError with its output after ``timeout_s``)."""
+        end = time.monotonic() + timeout_s
+        while text not in proc.log_path.read_text():
+            if time.monotonic() > end or proc.poll() is not None:
+                raise RuntimeError(f"no {text!r} from the node:\n{proc.log_path.read_text()[-2000:]}")
+            time.sleep(0.05)
 
     @staticmethod
     def stop(proc):
         proc.send_signal(signal.SIGINT)
         try:
-            out, _ = proc.communicate(timeout=30)
+            proc.wait(timeout=30)
         except subprocess.TimeoutExpired:
             proc.kill()
-            out, _ = proc.communicate()
-        return out
+            proc.wait()
 
     def spin(self, seconds):
         end = time.monotonic() + seconds
@@ -126,7 +137,7 @@ def free_run(b: Bench, seconds: float, second_subscriber: bool = False) -> dict:
            if second_subscriber else None)
     proc = b.start("dynamics", {"scenario": "yaw_doublet", "real_time_factor": 0.0, "start_paused": True})
     rec = b.start("recorder", {"scenario": "", "out_dir": str(b.tmp / "rec")})
-    time.sleep(4.0)                              # nodes up and matched (paused meanwhile)
+    b.wait_for_line(rec, "recorder: ready")      # it has heard every stream of the paused node: matched
     from bench_recorder import cpu_s
     cpu0 = cpu_s(proc.pid), cpu_s(rec.pid)
     _trigger(b, "sim/resume")

@@ -4,7 +4,14 @@ any test, a process per kind and one kind per core at a time (hsct_sim.sim.kerne
 The ROS tests start node processes at the same time; on a cold kernel cache each would compile the
 same kernels at once (see hsct_sim.sim.kernels).
 """
+import os
+
 from hsct_sim.sim.kernels import compile_at_once
+
+# Each ROS test has a domain of its own (tests/domains.py): no node of another test's can share a node's name there,
+# so the nodes the suite starts look for one for 0.5 s, not a user's 2 s (node_base.DUPLICATE_WAIT_S).  The tests
+# of that look set it themselves, and the start-up signal trials (tests/ros/test_ros_signals.py) use the default.
+os.environ.setdefault("HSCT_DUPLICATE_WAIT_S", "0.5")
 
 
 def pytest_sessionstart(session):

@@ -50,9 +50,12 @@ EXTRAS=test,bench,campaign,gym
 [ "$ROS" = 1 ] && EXTRAS=$EXTRAS,ros
 say "installing the extras: $EXTRAS"
 "${PIP[@]}" install --no-compile -q -e "$REPO[$EXTRAS]"
-say "byte-compiling the installed modules in the background"
+say "byte-compiling the installed modules and this checkout's in the background"
 SITE=$("$PY" -c "import sysconfig; print(sysconfig.get_paths()['purelib'])")
-"$PY" -m compileall -q -j 0 "$SITE" >/dev/null 2>&1 &
+# This checkout's too (the editable install imports it from here): where PYTHONDONTWRITEBYTECODE is set, as on this
+# project's machines, Python never writes them, and every process compiled hsct_sim again (0.4 s of a node's 3.5 s
+# start).  A module edited later is compiled from its source, as Python checks the time stamp.
+"$PY" -m compileall -q -j 0 "$SITE" "$REPO/hsct_sim" "$REPO/tests" "$REPO/bench" "$REPO/examples" >/dev/null 2>&1 &
 BYTECODE=$!
 
 if [ "$ROS" = 1 ]; then

@@ -78,13 +78,15 @@ class AttitudeHold:
 
 
 def _make_kernels(gains, chan):
-    @numba.njit(nogil=True, error_model="numpy")
+    # Cached on disk (numba keys them by the gains and channels they hold), so the closed loop that calls them is
+    # too (hsct_sim.sim.closed_loop).
+    @numba.njit(nogil=True, error_model="numpy", cache=True)
     def init(t, y, u, p, s):
         s[0] = y[0] * DEG_PER_RAD
         for i in range(u.size):
             s[1 + i] = u[i]
 
-    @numba.njit(nogil=True, error_model="numpy")
+    @numba.njit(nogil=True, error_model="numpy", cache=True)
     def step(t, y, p, s, cmd):
         d0 = p[0] * (y[0] * DEG_PER_RAD - s[0]) + p[1] * (y[1] * DEG_PER_RAD)
         d1 = p[2] * (y[2] * DEG_PER_RAD - p[5]) + p[3] * (y[3] * DEG_PER_RAD)

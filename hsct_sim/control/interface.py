@@ -34,9 +34,12 @@ fixed-step loop, and everywhere else it is a Controller like any other.
 """
 from __future__ import annotations
 
+import hashlib
 import importlib
 import importlib.util
+import sys
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Protocol, runtime_checkable
 
 import numpy as np
@@ -157,11 +160,20 @@ def load_law(spec: str, setup: LawSetup, params: dict | None = None):
     module_name, _, attr = spec.rpartition(":")
     try:
         if module_name.endswith(".py"):
-            mod_spec = importlib.util.spec_from_file_location(f"hsct_law_{abs(hash(module_name))}", module_name)
+            # Named by its path, the same in every process, and in sys.modules: numba's disk cache of a function
+            # (cache=True) imports its module by name to load it, and found none in the next process (a
+            # ModuleNotFoundError for '<dynamic>' from a law file's second run).
+            name = f"hsct_law_{hashlib.sha1(str(Path(module_name).resolve()).encode()).hexdigest()[:16]}"
+            mod_spec = importlib.util.spec_from_file_location(name, module_name)
             if mod_spec is None:
                 raise ImportError(f"no file {module_name}")
             module = importlib.util.module_from_spec(mod_spec)
-            mod_spec.loader.exec_module(module)
+            sys.modules[name] = module
+            try:
+                mod_spec.loader.exec_module(module)
+            except BaseException:
+                del sys.modules[name]
+                raise
         else:
             module = importlib.import_module(module_name)
         factory = getattr(module, attr)

@@ -45,6 +45,7 @@ from pathlib import Path
 from typing import Any
 
 import numba
+import numpy as np
 from numba.core import caching, sigutils
 from numba.core.typeconv import Conversion
 
@@ -208,6 +209,61 @@ def _jit(fn, signature: str | None = None, parallel: bool = False, inline: bool 
     except Exception as exc:
         raise KernelCompileError(f"numba could not compile {fn.__module__}.{fn.__qualname__}"
                                  f"{f' ({signature})' if signature else ''}: {exc}") from exc
+
+
+class _KeyedCache(caching.FunctionCache):
+    """numba's disk cache for a function whose closure holds compiled functions (a closed loop holds its law's),
+    keyed by ``key`` (:func:`source_digest` of those) where numba keys it by the closure's pickle: a dispatcher
+    pickles with a uuid new in every process, so numba never loaded what another process had compiled."""
+
+    def __init__(self, py_func, key: str):
+        self._key = key
+        super().__init__(py_func)
+
+    def _index_key(self, sig, codegen):
+        return (sig, codegen.magic_tuple(), (hashlib.sha256(self._py_func.__code__.co_code).hexdigest(), self._key))
+
+
+def keyed_jit(fn, key: str | None, parallel: bool = False):
+    """``fn`` compiled per argument types at its first call, with :func:`_jit`'s options, and cached on disk by
+    ``key`` (with ``parallel``) in place of its closure's contents (:class:`_KeyedCache`); not on disk where ``key``
+    is None."""
+    dispatcher: Any = numba.njit(nogil=True, error_model="numpy", parallel=parallel)(fn)
+    if key is not None:
+        dispatcher._cache = _KeyedCache(dispatcher.py_func, f"{key}-{'parallel' if parallel else 'serial'}")
+    return dispatcher
+
+
+_PLAIN = (bool, int, float, complex, str, bytes, type(None))
+
+
+def source_digest(dispatcher) -> str | None:
+    """What a compiled function compiles from, as 16 hex digits, for the disk cache of a function that calls it
+    (:func:`keyed_jit`): its file (a package module with its chain, :func:`chain_digest`; any other file its
+    bytes), its name, and its closure's numbers, text and arrays (its functions' digests).  None where numba does not
+    cache the function on disk itself (no ``cache=True``: its globals are then not promised to stay as compiled),
+    where it has no source file, or where its closure holds anything else.  As numba's own cache, a change to
+    another file of the user's that it calls is not seen."""
+    if not hasattr(dispatcher, "py_func") or isinstance(getattr(dispatcher, "_cache", None), caching.NullCache):
+        return None
+    fn = dispatcher.py_func
+    try:
+        source = Path(fn.__code__.co_filename).resolve()
+        where = chain_digest(source) if source.is_relative_to(_PACKAGE) else hashlib.sha1(source.read_bytes()).hexdigest()
+    except OSError:
+        return None
+    digest = hashlib.sha1(f"{where}\0{fn.__module__}.{fn.__qualname__}\0".encode())
+    for cell in fn.__closure__ or ():
+        value = cell.cell_contents
+        if isinstance(value, _PLAIN) or (isinstance(value, tuple) and all(isinstance(v, _PLAIN) for v in value)):
+            digest.update(repr(value).encode() + b"\0")
+        elif isinstance(value, np.ndarray) and value.dtype != object:      # numba compiles it in as a constant
+            digest.update(f"{value.dtype.str}{value.shape}".encode() + np.ascontiguousarray(value).tobytes())
+        elif (inner := source_digest(value)) is not None:
+            digest.update(inner.encode())
+        else:
+            return None
+    return digest.hexdigest()[:16]
 
 
 def kernel(signature: str, parallel: bool = False, on_first_call: bool = False):

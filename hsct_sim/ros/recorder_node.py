@@ -301,7 +301,7 @@ class RecorderNode(ConfiguredNode):
         try:
             topics = {name for i in self.get_publishers_info_by_topic(state)
                       for name, _ in self.get_publisher_names_and_types_by_node(i.node_name, i.node_namespace)}
-        except Exception:  # noqa: BLE001 (the node left the graph between the two queries: not ready, ask again)
+        except RuntimeError:     # rclpy's NodeNameNonExistentError: it left the graph between the two queries
             topics = set()
         if not topics:
             return [state]

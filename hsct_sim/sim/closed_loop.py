@@ -15,13 +15,17 @@ that step's start, and returns how many steps it took: the caller takes that ste
 which names what went wrong.
 
 The loop is built once per law ``step`` function (numba specialises it on the law), on one thread or over
-the cores for batches, and is not cached on disk: a law compiles in the process that flies it.
+the cores for batches, and cached on disk by what the law's functions compile from
+(:func:`hsct_sim.core.compiled.source_digest`) where numba caches those (``cache=True``): building it took 7.5 s
+of a process's first closed-loop run with the baseline FCS, loading it a fraction of a second.  A law not cached
+by numba compiles its loop in every process that flies it.
 """
 from __future__ import annotations
 
 import numba
 import numpy as np
 
+from ..core.compiled import keyed_jit, source_digest
 from ..vehicle.model_kernel import MH_AERO_KIND, MH_ENGINE_KIND, evaluate_aircraft, for_vehicle
 from .fixed_step import advance_aircraft, draw_gust, record_sample
 
@@ -133,4 +137,5 @@ def _build(law_init, law_step, parallel, idata):
                     u_held[a, i] = u[a, i]
         return u_sched.shape[0]
 
-    return numba.njit(nogil=True, error_model="numpy", parallel=parallel)(for_vehicle(loop, idata))
+    digests = (source_digest(law_init), source_digest(law_step))
+    return keyed_jit(for_vehicle(loop, idata), None if None in digests else "-".join(digests), parallel)

@@ -82,13 +82,20 @@ def _node_executable(node: str) -> Path:
     return exe
 
 
+def _users_environment(domain=None) -> dict:
+    """The nodes' environment with their start-up as a user has it (tests/conftest.py shortens the duplicate look)."""
+    env = ros_environment(domain_id=domain)
+    env.pop("HSCT_DUPLICATE_WAIT_S", None)
+    return env
+
+
 class Zygote:
     """node_zygote.py: forks node processes that have their imports done (see there)."""
 
     def __init__(self):
         self.proc = subprocess.Popen([sys.executable, str(Path(__file__).with_name("node_zygote.py"))],
                                      stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True,
-                                     env=ros_environment())
+                                     env=_users_environment())
         self.lock = threading.Lock()
         self.pids = queue.Queue()
         self.exits = {}
@@ -151,7 +158,7 @@ def _exec(node: str, params: dict, tmp: Path, domain: int, tag: str, script: boo
     log = tmp / f"{tag}_{node}.log"
     start = [str(_node_executable(node))] if script else [sys.executable, "-m", f"hsct_sim.ros.{node}_node"]
     cmd = start + ["--ros-args", "--params-file", str(_params(node, params, tmp, tag))]
-    env = dict(ros_environment(domain_id=domain), PYTHONPATH=str(REPO))
+    env = dict(_users_environment(domain), PYTHONPATH=str(REPO))
     if script:
         env.pop("_ROS_WHEELS_BOOTSTRAP_COMPLETE", None)
     return subprocess.Popen(cmd, env=env, stdout=log.open("w"), stderr=subprocess.STDOUT, text=True,
