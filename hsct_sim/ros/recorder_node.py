@@ -280,8 +280,8 @@ class RecorderNode(ConfiguredNode):
 
     def _say_ready_once(self):
         """Say ready once every topic the simulation streams has delivered a sample: a subscription the graph
-        lists can still be unmatched at the publisher, and a stream's samples before the match are lost (seen: a
-        lockstep run's bag began at 2.2 s of 4 s, the controller started on a ready said too early)."""
+        lists can still be unmatched at the publisher, and a stream's samples before the match are lost (a lockstep
+        run's bag in CI held 72 of its 161 steps; it said ready on the state's publisher being in the graph)."""
         if self._said_ready:
             return
         missing = self._streams_not_heard()
