@@ -1,7 +1,7 @@
 """The baseline FCS on the controller node against the dynamics node in lockstep (config/ros/fcs_lockstep.yaml,
 ``hsct-sim launch``) equals the library run of the same law to the bit, in the states and the accelerometers.  The
 library runs the compiled law from Python each step, the path the node's controller takes: the compiled loop flies
-it the same to the bit (tests/test_baseline_fcs.py), and building that loop for the law costs 11 s of CPU.
+it the same to the bit (tests/test_baseline_fcs.py).
 
 It did not, on some runs (a strict xfail that XPASSED in CI): a node waiting for its first commands repeats its state,
 and the controller called the law again on the repeat.  The FCS's filters and integrators then took one step twice,
