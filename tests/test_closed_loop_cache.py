@@ -103,3 +103,7 @@ def test_the_key_follows_the_closure_and_a_loop_without_one_is_not_on_disk():
     assert digest(make(object())) is None               # a closure holding what the digest cannot read
     assert type(keyed_jit(make(1.0), None)._cache).__name__ == "NullCache"
     assert type(keyed_jit(make(1.0), "k")._cache).__name__ == "_KeyedCache"
+    # A key's own index file: two keys saved at once in one index can leave one naming the other's code.
+    def index(key):
+        return keyed_jit(make(1.0), key)._cache._cache_file._index_path
+    assert index("k") != index("j")

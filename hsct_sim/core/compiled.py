@@ -227,10 +227,20 @@ class _KeyedCache(caching.FunctionCache):
 def keyed_jit(fn, key: str | None, parallel: bool = False):
     """``fn`` compiled per argument types at its first call, with :func:`_jit`'s options, and cached on disk by
     ``key`` (with ``parallel``) in place of its closure's contents (:class:`_KeyedCache`); not on disk where ``key``
-    is None."""
+    is None.
+
+    Each key has its own index file (numba names it after the function: the key goes into the name).  In one
+    index, two processes saving two keys at once can both take the first free data file and leave one key's
+    entry naming the other's code, which a closed loop would then fly with the other law, without a word."""
+    if key is not None:
+        key = f"{key}-{'parallel' if parallel else 'serial'}"
+        named = types.FunctionType(fn.__code__, fn.__globals__, fn.__name__, fn.__defaults__, fn.__closure__)
+        named.__dict__.update(fn.__dict__)        # unused_imports: the chain its cache folder follows (specialised)
+        named.__qualname__, named.__doc__ = f"{fn.__qualname__}__{key}", fn.__doc__
+        fn = named
     dispatcher: Any = numba.njit(nogil=True, error_model="numpy", parallel=parallel)(fn)
     if key is not None:
-        dispatcher._cache = _KeyedCache(dispatcher.py_func, f"{key}-{'parallel' if parallel else 'serial'}")
+        dispatcher._cache = _KeyedCache(dispatcher.py_func, key)
     return dispatcher
 
 

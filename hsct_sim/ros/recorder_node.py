@@ -9,7 +9,8 @@ topic's messages with the same header stamp (a paused node repeating its state, 
 keep only the last.  With ``foxglove_port`` > 0 it serves the same messages live over the Foxglove
 WebSocket protocol (:class:`hsct_sim.recording.foxglove_live.LiveServer`, on ``foxglove_host``, 127.0.0.1 by
 default).  On SIGINT or SIGTERM it takes in what DDS already holds for it (until nothing came for
-:data:`DRAIN_QUIET_S`, :data:`DRAIN_S` at most), closes the bag and exits 0 (within the 2 s every node has).
+:data:`DRAIN_QUIET_S`, or each topic has a sample published after the signal; :data:`DRAIN_S` at most), closes the
+bag and exits 0 (within the 2 s every node has).
 When the controller reports the run complete (``controller/finished``, with the stamp of the run's last step) it
 takes in the rest (until every topic of the node publishing the state has that step, :data:`LAST_STEP_WAIT_S` at
 most), closes the bag,
@@ -159,6 +160,8 @@ class RecorderNode(ConfiguredNode):
             self.get_logger().info(f"Foxglove WebSocket server on ws://{self.live.host}:{self.live.port}")
             self.create_timer(1.0, self.live.repeat_latched)      # late clients get vehicle info and static TF
         self.ready = self._said_ready = self._ready_wait_warned = False
+        self._drain_from_ns = None      # while draining (:meth:`_drain`): from when, system clock ns
+        self._published_after = {}      # ... and whether each topic taken has delivered a sample published since
         self._ready_wait_start = 0.0
         self._discover()
         self.create_timer(DISCOVERY_PERIOD_S, self._discover)
@@ -228,9 +231,11 @@ class RecorderNode(ConfiguredNode):
         """Take what one subscription holds; record each sample once (the last message of each stamp)."""
         take, cls = sub.handle.take_message, sub.msg_type
         held, live, out = self.held.get(topic), self.live, []
-        n = 0
+        n, after, drain_from = 0, False, self._drain_from_ns
         while (got := take(cls, True)) is not None:
             data, info = got
+            if drain_from is not None:
+                after = after or info["source_timestamp"] >= drain_from
             # DDS delivers a topic in order, but a sample it repaired (resent after a loss) carries its later
             # receive time: readers that go by log time would put it after its successors (seen: a check
             # case's state read back as two runs).  A topic's log times never go back.
@@ -247,6 +252,8 @@ class RecorderNode(ConfiguredNode):
             n += 1
         if n:
             self.held[topic] = held
+            if drain_from is not None:
+                self._published_after[topic] = self._published_after.get(topic, False) or after
             if out:
                 self.bag.write_encoded(out)
             if msgtype == "hsct_msgs/msg/VehicleInfo":
@@ -334,10 +341,18 @@ class RecorderNode(ConfiguredNode):
         return 0
 
     def _drain(self):
-        """Take in what DDS already holds (a recorder behind a free-running node may hold seconds of it)."""
+        """Take in what DDS already holds (a recorder behind a free-running node may hold seconds of it): until every
+        topic taken meanwhile has a sample published after this call (DDS delivers a reliable topic in order, so
+        all it sent before is in), or nothing came for :data:`DRAIN_QUIET_S`; :data:`DRAIN_S` at most.  A node still
+        publishing kept it the whole 1.4 s, and the recorder's stop then took 2.24 s of its 2 (a CI's signal trial)."""
+        self._drain_from_ns, self._published_after = time.time_ns(), {}
         end = time.monotonic() + DRAIN_S
-        while time.monotonic() < end and self.take(DRAIN_QUIET_S):
-            pass
+        try:
+            while time.monotonic() < end and self.take(DRAIN_QUIET_S):
+                if all(self._published_after.values()):
+                    break
+        finally:
+            self._drain_from_ns = None
 
     def _streamed_by_the_simulation(self) -> list:
         """The recorded topics with a sample time that the node publishing the flight state publishes (not latched)."""
