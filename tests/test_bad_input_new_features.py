@@ -1,6 +1,7 @@
 """Issue 27, the hostile pass over the features of the session before: each test feeds what gave a silent wrong
 answer or a raw traceback (quoted) and asserts the one-line refusal naming what was wrong."""
 import math
+import re
 from pathlib import Path
 
 import numpy as np
@@ -249,3 +250,15 @@ def test_the_pitch_command_models_share_must_be_a_positive_number(scenario, shar
     from hsct_sim.control.baseline_fcs import baseline_fcs
     with pytest.raises(ValueError, match=r"pitch_command_share must be a positive share .* got"):
         baseline_fcs(scenario.law_setup(), pitch_command_share=share)
+
+
+@pytest.mark.parametrize("body, words", [("def law(:\n", r"SyntaxError: .*line 1"),
+                                         ("raise RuntimeError('boom at import')\n", "RuntimeError: boom at import")])
+def test_a_law_file_that_fails_to_import_is_one_line_naming_it(tmp_path, capsys, body, words):
+    """Was the module's raw traceback, exit 1 (`hsct-sim run yaw_doublet --controller bad.py:law`)."""
+    law = tmp_path / "bad_law.py"
+    law.write_text(body)
+    assert main(["run", "yaw_doublet", "--out", str(tmp_path / "out"), "--controller", f"{law}:law"]) == 2
+    err = capsys.readouterr().err
+    assert re.search(rf"law {re.escape(str(law))}:law: cannot load it: its module failed: {words}", err), err
+    assert "Traceback" not in err and not (tmp_path / "out").exists()

@@ -179,6 +179,8 @@ def load_law(spec: str, setup: LawSetup, params: dict | None = None):
         factory = getattr(module, attr)
     except (ImportError, AttributeError, FileNotFoundError) as exc:
         raise LawError(f"law {spec}: cannot load it: {exc}", law=spec) from None
+    except Exception as exc:      # a syntax error or a raise in the law's module: its traceback was all there was
+        raise LawError(f"law {spec}: cannot load it: its module failed: {type(exc).__name__}: {exc}", law=spec) from None
     try:
         law = factory(setup, **dict(params or {}))
     except LawError:
