@@ -75,6 +75,7 @@ class Publisher:
         self.node = rclpy.create_node("bench_publisher", context=self.ctx)
         self.topics = topics
         self.retries = 0            # publishes that failed and were sent again
+        self.steps_sent = 0
         self.pubs = [self.node.create_publisher(message_class(t), name, LATCHED_QOS if len(rows) == 1 else STREAM_QOS)
                      for name, t, rows in topics]
 
@@ -85,8 +86,9 @@ class Publisher:
                 raise RuntimeError("the recorder did not subscribe to every topic")
             time.sleep(0.05)
 
-    def publish(self, steps_per_s: float) -> float:
-        """Latched topics once, then every step's messages, paced at ``steps_per_s``; returns the wall s taken."""
+    def publish(self, steps_per_s: float, stop=None) -> float:
+        """Latched topics once, then every step's messages, paced at ``steps_per_s`` (until the event ``stop`` is set,
+        if given; :attr:`steps_sent` counts the steps sent); returns the wall s taken."""
         streams = []
         for pub, (_, _, rows) in zip(self.pubs, self.topics):
             if len(rows) == 1:
@@ -96,6 +98,8 @@ class Publisher:
         steps = len(streams[0][1])
         t0 = time.perf_counter()
         for k in range(steps):
+            if stop is not None and stop.is_set():
+                break
             if steps_per_s > 0:
                 ahead = k / steps_per_s - (time.perf_counter() - t0)
                 if ahead > 0.001:
@@ -109,6 +113,7 @@ class Publisher:
                         # Seen flat out at a load of 7: a reliable writer whose history is full of samples the
                         # lagging recorder has not acknowledged fails after Fast DDS's 100 ms wait; send it again.
                         self.retries += 1
+            self.steps_sent = k + 1
         return time.perf_counter() - t0
 
     def close(self):

@@ -313,9 +313,7 @@ class RecorderNode(ConfiguredNode):
         if not topics:
             return [state]
         waiting = {t for t in topics if t not in self.subscribed and t not in NOT_RECORDED and "/_" not in t}
-        waiting |= {topic for _sub, topic, _type, offset in self.streams.values()
-                    if topic in topics and offset != _NO_SAMPLE and topic not in self.bag.latched
-                    and topic not in self.held}
+        waiting |= {topic for topic in self._streamed_by_the_simulation() if topic not in self.held}
         return sorted(waiting - {self.resolve_topic_name("controls/applied")})
 
     def run(self, signals) -> int:

@@ -4,7 +4,12 @@ Measured before: the recorder deserialized every message only to read its header
 while DDS still held messages for it closed the bag without them (bench/bench_recorder.py, stopped at once after
 1,000 steps/s: 51 % of the messages in the bag).
 """
+import signal
+import subprocess
 import sys
+import threading
+import time
+from collections import Counter
 from pathlib import Path
 
 import pytest
@@ -17,6 +22,8 @@ from rclpy.serialization import deserialize_message, serialize_message
 from std_msgs.msg import String
 from tf2_msgs.msg import TFMessage
 
+from hsct_sim.recording import read_log
+from hsct_sim.ros.environment import ros_environment
 from hsct_sim.ros.recorder_node import sample_key, stamp_offset
 from hsct_sim.ros.replay_node import message_class
 
@@ -77,45 +84,20 @@ def test_recorder_stopped_while_the_publisher_goes_on_stops_at_once_with_all_sen
     """Stopped while every topic is still published (a free-running node): the drain ends once each topic has a
     sample published after the signal (DDS delivers a reliable topic in order: everything sent before it is in).
     It ran its whole 1.4 s before, and a CI's signal trial of a recording recorder took 2.24 s of its 2."""
-    import signal
-    import subprocess
-    import threading
-    import time
-    from collections import Counter
-
-    from hsct_sim.recording import read_log
-    from hsct_sim.ros.environment import ros_environment
     topics = bench_recorder.encoded_topics(6000)
-    streams = [(name, rows) for name, _, rows in topics if len(rows) > 1]
     params = tmp_path / "recorder.yaml"
     params.write_text(f"/hsct/recorder:\n  ros__parameters:\n    out_dir: {str(tmp_path / 'out')!r}\n    scenario: ''\n")
     rec = subprocess.Popen([sys.executable, "-m", "hsct_sim.ros.recorder_node", "--ros-args", "--params-file",
                             str(params)], env=ros_environment(domain_id=domain_id), stdout=subprocess.PIPE,
                            stderr=subprocess.STDOUT, text=True)
     pub = bench_recorder.Publisher(domain_id, topics)
-    sent_before_signal, stop = [0], threading.Event()
-    signalled_ns = [None]
-
-    def publish():
-        handles = [p.handle.publish_raw for p, (_, _, rows) in zip(pub.pubs, topics) if len(rows) > 1]
-        for p, (_, _, rows) in zip(pub.pubs, topics):
-            if len(rows) == 1:
-                p.publish(rows[0])
-        t0 = time.perf_counter()
-        for k in range(len(streams[0][1])):
-            if stop.is_set():
-                break
-            time.sleep(max(0.0, k / 500.0 - (time.perf_counter() - t0)))      # 500 steps/s, 5,000 messages/s
-            for publish_raw, (_, rows) in zip(handles, streams):
-                publish_raw(rows[k])
-            if signalled_ns[0] is None:
-                sent_before_signal[0] = k + 1
+    stop = threading.Event()
     try:
         pub.wait_matched()
-        worker = threading.Thread(target=publish)
+        worker = threading.Thread(target=pub.publish, args=(500.0, stop))     # 5,000 messages/s
         worker.start()
         time.sleep(2.0)
-        signalled_ns[0] = time.time_ns()
+        sent_before_signal = pub.steps_sent
         rec.send_signal(signal.SIGINT)
         t0 = time.perf_counter()
         log, _ = rec.communicate(timeout=30)
@@ -129,6 +111,6 @@ def test_recorder_stopped_while_the_publisher_goes_on_stops_at_once_with_all_sen
         pub.close()
     assert rec.returncode == 0, log[-2000:]
     got = Counter(m.topic for m in read_log(next((tmp_path / "out").glob("*_bag"))).messages)
-    for name, _rows in streams:
-        assert got[name] >= sent_before_signal[0], (name, got[name], sent_before_signal[0])
+    for name in (name for name, _, rows in topics if len(rows) > 1):
+        assert got[name] >= sent_before_signal, (name, got[name], sent_before_signal)
     assert stop_s < 1.3, (stop_s, log[-1500:])          # the drain alone was 1.4 s
