@@ -26,6 +26,10 @@ _TYPES = {"bool": ParameterType.PARAMETER_BOOL, "integer": ParameterType.PARAMET
 # nodes of one name the one started later yields whenever they meet.
 DUPLICATE_WAIT_S = float(os.environ.get("HSCT_DUPLICATE_WAIT_S") or 2.0)
 DUPLICATE_WATCH_S = 1.0         # wall s between the running node's looks for an older node of its name
+# A node's claim topic can follow the node itself in discovery by more than a short look (measured in the suite's
+# parallel load: a recorder yielded to a younger one whose claim came over 0.5 s after it): another node of the
+# name without a claim counts as older (a node that says nothing of its start) only after this long, wall s.
+UNCLAIMED_GRACE_S = 3.0
 CLAIM = "_instance_"            # hidden topic ~/_instance_<start ns>_<pid>: when this node of the name started
 _CLAIM_RE = re.compile(CLAIM + r"(\d+)_(\d+)$")
 
@@ -126,7 +130,8 @@ class ConfiguredNode(Node):
 
     def _older_of_my_name(self, wait_s: float) -> str:
         """Why this node must not run ("": it may): another node of its name started before it, or one that says
-        nothing of its start (not an hsct_sim node, or an older one) has been on the graph for ``wait_s``."""
+        nothing of its start (not an hsct_sim node, or an older one) has been on the graph for ``wait_s``, and at
+        least UNCLAIMED_GRACE_S."""
         me = (self.get_name(), self.get_namespace())
         others = sum(1 for n in self.get_node_names_and_namespaces() if n == me) - 1
         if others <= 0:
@@ -141,7 +146,8 @@ class ConfiguredNode(Node):
             self._unclaimed_since = self._unclaimed_since or now
         else:
             self._unclaimed_since = None
-        if any(c < self._claim for c in claims) or (self._unclaimed_since and now - self._unclaimed_since >= wait_s):
+        unclaimed_s = now - self._unclaimed_since if self._unclaimed_since else 0.0
+        if any(c < self._claim for c in claims) or unclaimed_s >= max(wait_s, UNCLAIMED_GRACE_S):
             return (f"another node named {me[1].rstrip('/')}/{me[0]} is running on this ROS graph "
                     f"(ROS_DOMAIN_ID={os.environ.get('ROS_DOMAIN_ID', '0')}), started before this one: stop it, or "
                     "give this one another name (-r __node:=NAME) or namespace (-r __ns:=/NS), or another domain")

@@ -104,6 +104,28 @@ def test_a_node_that_missed_an_older_one_at_start_yields_when_it_sees_it(nodes, 
         late.destroy_node()
 
 
+def test_a_node_of_the_name_whose_claim_comes_late_is_not_taken_for_an_older_one(client):
+    """Failed in the suite's parallel load: a running recorder yielded (exit 2, "started before this one") to a younger
+    one whose claim topic discovery showed over 0.5 s (the suite's HSCT_DUPLICATE_WAIT_S) after the node.  A node of
+    the name without a claim is taken for an older one only after node_base.UNCLAIMED_GRACE_S."""
+    from rclpy.node import Node
+
+    from hsct_sim.ros.node_base import UNCLAIMED_GRACE_S, ConfiguredNode
+    running = ConfiguredNode("recorder", context=client.context)
+    late = Node("recorder", namespace="hsct", context=client.context)      # on the graph, its claim not yet
+    try:
+        assert running._older_of_my_name(0.5) == ""
+        client.wait_for(lambda: running._unclaimed_since is not None or running._older_of_my_name(0.5) != "", 30,
+                        "the second node of the name")
+        time.sleep(1.0)                                                     # past the short look, inside the grace
+        assert running._older_of_my_name(0.5) == ""
+        time.sleep(UNCLAIMED_GRACE_S)
+        assert "started before this one" in running._older_of_my_name(0.5)   # a node that never says its start
+    finally:
+        late.destroy_node()
+        running.destroy_node()
+
+
 def test_a_rate_the_machine_cannot_step_in_real_time_is_warned(nodes):
     """Issue 27: `rate_hz:=100000` ran at 0.043x real time with no log line."""
     proc = nodes.start("dynamics", dict(DYNAMICS, rate_hz=100000.0))
