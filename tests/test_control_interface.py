@@ -3,6 +3,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import compiled_test_laws
 import numpy as np
 import pytest
 
@@ -137,17 +138,8 @@ def test_a_law_commanding_an_unknown_input_is_refused_by_name(sc):
 
 
 def test_a_compiled_law_returning_nan_stops_where_the_python_path_names_it(sc):
-    import numba
-
-    @numba.njit
-    def init(t, y, u, p, s):
-        pass
-
-    @numba.njit
-    def step(t, y, p, s, cmd):
-        cmd[0] = np.nan if t >= 0.25 else 0.0
-
-    law = CompiledLaw("nan_after_a_quarter_second", ("q_rps",), ("DELEV",), (), init, step)
+    law = CompiledLaw("nan_after_a_quarter_second", ("q_rps",), ("DELEV",), (), compiled_test_laws.nothing_init,
+                      compiled_test_laws.nan_after_a_quarter_second_step)
     with pytest.raises(LawError, match=r"nan_after_a_quarter_second returned nan for DELEV .* t = 0.2500 s \(step 10\)"):
         simulate(sc.model, sc.x0, sc.schedule(), 1.0, sc.dt_s, sc.method, controller=law)
 
@@ -192,22 +184,8 @@ def test_a_compiled_law_holding_its_commands_flies_its_python_path_to_the_bit(sc
     """A law reading the normal load factor (an output) that updates its elevator command every 4th step and
     holds it in between: inside the compiled loop a step whose inputs are those held before starts from the
     evaluation the law measured; states, inputs and outputs equal the law stepped by the Python path."""
-    import numba
-
-    @numba.njit
-    def init(t, y, u, params, state):
-        state[0], state[1] = u[0], 0.0
-
-    @numba.njit
-    def step(t, y, params, state, cmd):
-        if state[1] % 4.0 == 0.0:
-            cmd[0] = state[0] + params[0] * (y[0] - 1.0)
-            state[2] = cmd[0]
-        else:
-            cmd[0] = state[2]
-        state[1] += 1.0
-
-    law = CompiledLaw("sample_and_hold_nz", ("nz_g",), ("DELEV",), ("u0", "count", "held"), init, step,
+    law = CompiledLaw("sample_and_hold_nz", ("nz_g",), ("DELEV",), ("u0", "count", "held"),
+                      compiled_test_laws.sample_and_hold_init, compiled_test_laws.sample_and_hold_step,
                       np.array([-2.0]))
 
     class InPython:                   # the same law, seen as a Python law: stepped by the Python path

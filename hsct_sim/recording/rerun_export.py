@@ -223,13 +223,15 @@ def _command_unit_suffixes(log) -> dict:
     return {n: ("pct" if u == "%" else u) for n, u in zip(names, units)}
 
 
-def histories_for_view(log) -> dict:
+def histories_for_view(log, histories: dict | None = None) -> dict:
     """Time histories of a log plus its recorded commands ('command.<field>'), for the viewer.
 
     Commands are the SurfaceCommand/ThrottleCommand fields (the HSCT's) or, for other vehicles, the
     NamedInputs on controls/named ('command.<input>_<unit>', e.g. command.fin1_deg, command.tau_pct).
+    ``histories``: the log's time histories where the caller has them already (decoding a log's messages is most
+    of its reading), else read here.
     """
-    h = log.time_histories()
+    h = dict(log.time_histories() if histories is None else histories)
     if "time_s" not in h:
         return h
     stamps = np.round(np.asarray(h["time_s"]) * 1e9).astype(np.int64)
@@ -297,11 +299,12 @@ def check_viewer(url: str | None) -> None:
                          f"{VIEWER_CONNECT_TIMEOUT_S:g} s): start one (rerun) or write a .rrd instead") from None
 
 
-def log_to_rrd(log_path, rrd_path=None, spawn: bool = False, connect: str | None = None):
-    """Convert a log (bag or .mcap) to a .rrd (or show it live); returns (LogData, series sent)."""
-    from .reader import read_log
-    log = read_log(log_path)
-    h = histories_for_view(log)
+def log_to_rrd(log_path, rrd_path=None, spawn: bool = False, connect: str | None = None, histories=None):
+    """Convert a log (bag or .mcap, or a LogData read already, with its ``histories`` if the caller has them) to a
+    .rrd (or show it live); returns (LogData, series sent)."""
+    from .reader import LogData, read_log
+    log = log_path if isinstance(log_path, LogData) else read_log(log_path)
+    h = histories_for_view(log, histories)
     if "time_s" not in h:
         raise ValueError(f"{log_path}: no FlightState messages to show"
                          + (f" ({log.stopped_at})" if log.stopped_at else ""))

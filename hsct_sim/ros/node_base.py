@@ -24,7 +24,7 @@ _TYPES = {"bool": ParameterType.PARAMETER_BOOL, "integer": ParameterType.PARAMET
 # takes most of it).  HSCT_DUPLICATE_WAIT_S sets another (s).  A look can miss a node discovered later (a loaded
 # machine; two nodes started at once): the watch (DUPLICATE_WATCH_S) goes on while the node runs, and of two
 # nodes of one name the one started later yields whenever they meet.
-DUPLICATE_WAIT_S = float(os.environ.get("HSCT_DUPLICATE_WAIT_S") or 2.0)
+DUPLICATE_WAIT_S = 2.0
 DUPLICATE_WATCH_S = 1.0         # wall s between the running node's looks for an older node of its name
 # A node's claim topic can follow the node itself in discovery by more than a short look (measured in the suite's
 # parallel load: a recorder yielded to a younger one whose claim came over 0.5 s after it): another node of the
@@ -32,6 +32,12 @@ DUPLICATE_WATCH_S = 1.0         # wall s between the running node's looks for an
 UNCLAIMED_GRACE_S = 3.0
 CLAIM = "_instance_"            # hidden topic ~/_instance_<start ns>_<pid>: when this node of the name started
 _CLAIM_RE = re.compile(CLAIM + r"(\d+)_(\d+)$")
+
+
+def duplicate_wait_s() -> float:
+    """The look's length, s: HSCT_DUPLICATE_WAIT_S where set, else DUPLICATE_WAIT_S; read as the node looks, not at
+    import (the test suite forks nodes from a process that imported this module once, tests/ros/node_zygote.py)."""
+    return float(os.environ.get("HSCT_DUPLICATE_WAIT_S") or DUPLICATE_WAIT_S)
 
 
 def check_parameter(name: str, kind: str, value, low, high) -> None:
@@ -111,14 +117,15 @@ class ConfiguredNode(Node):
         if live:
             self._live[name] = kind
 
-    def refuse_duplicate(self, wait_s: float = DUPLICATE_WAIT_S) -> None:
+    def refuse_duplicate(self, wait_s: float | None = None) -> None:
         """Refuse to run beside another node of this name (its subscribers would get two aircraft interleaved)
         that started before this one; then watch on (:meth:`_watch_duplicates`) while the node runs.
 
         Looks until ``wait_s`` after the node was created, for discovery to show the graph.  Of two nodes started
         at once, each sees the other's start (``~/_instance_<ns>_<pid>``): the later one refuses, the earlier
-        goes on.
+        goes on.  ``wait_s``: None, :func:`duplicate_wait_s`.
         """
+        wait_s = duplicate_wait_s() if wait_s is None else wait_s
         while True:
             why = self._older_of_my_name(wait_s)
             if why:
@@ -156,7 +163,7 @@ class ConfiguredNode(Node):
     def _watch_duplicates(self) -> None:
         """While running: an older node of this name found (discovered late) -- this one stops (exit status 2)."""
         if self.duplicate is None:
-            why = self._older_of_my_name(DUPLICATE_WAIT_S)
+            why = self._older_of_my_name(duplicate_wait_s())
             if why:
                 self.duplicate = why
                 self.get_logger().error(f"{why}; this one stops")

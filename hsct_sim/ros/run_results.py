@@ -58,7 +58,8 @@ def time_history_of(h: dict, info):
 
 
 def _recorded_run(bag: Path):
-    """The last run in the bag (after the last reset, paused repeats left out) as a TimeHistory, or None.
+    """(the last run in the bag (after the last reset, paused repeats left out) as a TimeHistory, the log, its time
+    histories), or None.
 
     A bag the recorder never closed (killed: no metadata.yaml, the MCAP cut) gives what it holds readable.
     """
@@ -77,7 +78,7 @@ def _recorded_run(bag: Path):
         return None
     th = time_history_of(h, infos[-1])
     th.meta["scenario"] = str(infos[-1].scenario)       # what was flown (the summary's title)
-    return th
+    return th, log, h
 
 
 def write_results(recorder_params: dict) -> str:
@@ -90,16 +91,18 @@ def write_results(recorder_params: dict) -> str:
     out_dir, scenario = Path(str(p["out_dir"])), str(p["scenario"] or "")
     compare, keep_bag = bool(p["compare_with_library"]), bool(p["mcap"])
     bag = bag_dir(out_dir, scenario)
-    th = _recorded_run(bag)
-    if th is None:
+    recorded = _recorded_run(bag)
+    if recorded is None:
         return f"nothing recorded in {bag}"
+    th, log, h = recorded
     name = stem(scenario)
     lines = [f"{len(th.time_s)} steps, t = {th.time_s[0]:g} .. {th.time_s[-1]:g} s"]
     if not (bag / "metadata.yaml").exists():
         lines.append(f"note: the recorder did not close {bag} (killed?): these results are what the cut bag holds, "
                      f"up to t = {th.time_s[-1]:g} s")
     written = [bag] if keep_bag else []
-    written.append(_rerun_recording(bag, out_dir / f"{name}_ros.rrd", lines))
+    written.append(_rerun_recording(log, h, out_dir / f"{name}_ros.rrd", lines))
+    del log, h              # the messages: as many as the run's steps times its topics
     sc = None
     if scenario:
         from ..sim.scenario import load_scenario
@@ -141,11 +144,12 @@ def write_results(recorder_params: dict) -> str:
     return "\n".join(lines)
 
 
-def _rerun_recording(bag: Path, rrd: Path, lines):
-    """The bag as a Rerun recording (3D aircraft, flight path, time series), or None with the reason."""
+def _rerun_recording(log, histories: dict, rrd: Path, lines):
+    """The bag (read already, with its time histories) as a Rerun recording (3D aircraft, flight path, time series),
+    or None with the reason."""
     try:
         from ..recording.rerun_export import log_to_rrd
-        log_to_rrd(bag, rrd)
+        log_to_rrd(log, rrd, histories=histories)
         return rrd
     except Exception as exc:  # the viewer file is a convenience: never lose the run over it
         lines.append(f"Rerun recording not written: {exc}")

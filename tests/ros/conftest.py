@@ -6,6 +6,7 @@ Everything here skips cleanly, naming what is missing, where rclpy or hsct_msgs 
 """
 from __future__ import annotations
 
+import atexit
 import itertools
 import signal
 import subprocess
@@ -39,7 +40,22 @@ def domain_id():
     return next(_DOMAINS)
 
 
+_ZYGOTE = []        # this worker's node_zygote server, started at its first node
+
+
+def zygote():
+    """This session's (or xdist worker's) fork server of node processes (node_zygote.py), started once."""
+    if not _ZYGOTE:
+        from node_zygote import Zygote
+        _ZYGOTE.append(Zygote(ros_environment()))
+        atexit.register(_ZYGOTE[0].close)
+    return _ZYGOTE[0]
+
+
 class NodeProcesses:
+    """The test's node processes, forked from the session's zygote (node_zygote.py: the nodes' imports done once),
+    each in the test's ROS domain with its output to a log file."""
+
     def __init__(self, domain_id, tmp_path):
         self.domain_id = domain_id
         self.tmp = tmp_path
@@ -52,14 +68,13 @@ class NodeProcesses:
         path.write_text(yaml.safe_dump({f"/hsct/{n}": {"ros__parameters": p} for n, p in sections.items()}))
         return path
 
-    def start(self, node: str, params: dict, launch_ros: bool = False) -> subprocess.Popen:
-        """Start a node process; ``launch_ros``: with exactly the arguments launch_ros gives a Node action."""
+    def start(self, node: str, params: dict, launch_ros: bool = False):
+        """Start a node process (a node_zygote.Forked, used like a Popen); ``launch_ros``: with exactly the
+        arguments launch_ros gives a Node action."""
         path = self.params_file({node: params})
-        log = open(self.tmp / f"{node}_{len(self.procs)}.log", "w")  # noqa: SIM115 (the child's, for its life)
+        log = self.tmp / f"{node}_{len(self.procs)}.log"
         ros_args = (["-r", "__ns:=/hsct", "-r", f"__node:={node}"] if launch_ros else []) + ["--params-file", str(path)]
-        proc = subprocess.Popen([sys.executable, "-m", f"hsct_sim.ros.{node}_node", "--ros-args", *ros_args],
-                                env=self.env, stdout=log, stderr=subprocess.STDOUT, text=True)
-        proc.log_path = log.name
+        proc = zygote().fork(log, node, ["--ros-args", *ros_args], self.env)
         self.procs.append(proc)
         return proc
 

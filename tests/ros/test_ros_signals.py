@@ -18,13 +18,13 @@ import random
 import signal
 import subprocess
 import sys
-import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import pytest
 import yaml
+from node_zygote import Zygote
 from ros_e2e_support import ROS_MISSING
 
 from hsct_sim.ros.environment import ros_environment
@@ -87,63 +87,6 @@ def _users_environment(domain=None) -> dict:
     env = ros_environment(domain_id=domain)
     env.pop("HSCT_DUPLICATE_WAIT_S", None)
     return env
-
-
-class Zygote:
-    """node_zygote.py: forks node processes that have their imports done (see there)."""
-
-    def __init__(self):
-        self.proc = subprocess.Popen([sys.executable, str(Path(__file__).with_name("node_zygote.py"))],
-                                     stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True,
-                                     env=_users_environment())
-        self.lock = threading.Lock()
-        self.pids = queue.Queue()
-        self.exits = {}
-        self.changed = threading.Condition()
-        threading.Thread(target=self._read, daemon=True).start()
-
-    def _read(self):
-        for line in self.proc.stdout:
-            kind, *rest = line.split()
-            if kind == "pid":
-                self.pids.put(int(rest[0]))
-            else:
-                with self.changed:
-                    self.exits[int(rest[0])] = (int(rest[1]), float(rest[2]))
-                    self.changed.notify_all()
-
-    def fork(self, domain, log: Path, node: str, params: Path | None) -> Forked:
-        with self.lock:
-            self.proc.stdin.write(f"fork {domain} {log} {node} {params or '-'}\n")
-            self.proc.stdin.flush()
-            return Forked(self, self.pids.get(timeout=30))
-
-    def close(self):
-        self.proc.stdin.close()
-        self.proc.wait(30)
-
-
-class Forked:
-    """A zygote's child, used like a Popen: send_signal, wait (status; TimeoutExpired), poll."""
-
-    def __init__(self, zygote, pid):
-        self.z, self.pid = zygote, pid
-
-    def send_signal(self, sig):
-        os.kill(self.pid, sig)
-
-    def poll(self):
-        return self.z.exits.get(self.pid, (None,))[0]
-
-    def wait(self, timeout):
-        with self.z.changed:
-            if not self.z.changed.wait_for(lambda: self.pid in self.z.exits, timeout):
-                raise subprocess.TimeoutExpired(str(self.pid), timeout)
-        return self.z.exits[self.pid][0]
-
-    def kill(self):
-        if self.poll() is None:
-            os.kill(self.pid, signal.SIGKILL)
 
 
 def _params(node, params, tmp, tag) -> Path:
@@ -212,8 +155,9 @@ def _trial(mode: str, i: int, n: int, tmp: Path, domains: queue.Queue, rng: rand
     others, proc = [], None
     try:
         if beside == "dynamics":
-            others.append(zygote.fork(domain, tmp / f"{tag}_dynamics.log", "dynamics",
-                                      _params("dynamics", dict(DYNAMICS, real_time_factor=4.0), tmp, tag + "_beside")))
+            beside_params = _params("dynamics", dict(DYNAMICS, real_time_factor=4.0), tmp, tag + "_beside")
+            others.append(zygote.fork(tmp / f"{tag}_dynamics.log", "dynamics", ["--ros-args", "--params-file",
+                                      beside_params], _users_environment(domain)))
         if ready is None:       # anywhere in the start-up: from the first instruction to about when it is up
             proc, log = _exec(node, params, tmp, domain, tag, script)
             if script:
@@ -221,9 +165,10 @@ def _trial(mode: str, i: int, n: int, tmp: Path, domains: queue.Queue, rng: rand
             time.sleep((i + rng.random()) / n * STARTUP_S)     # the i-th of n parts of the window
         else:
             log = tmp / f"{tag}_{node}.log"
-            proc = zygote.fork(domain, log, node, _params(node, params, tmp, tag))
+            proc = zygote.fork(log, node, ["--ros-args", "--params-file", _params(node, params, tmp, tag)],
+                               _users_environment(domain))
             if beside == "client":
-                others.append(zygote.fork(domain, tmp / f"{tag}_client.log", "client", None))
+                others.append(zygote.fork(tmp / f"{tag}_client.log", "client", (), _users_environment(domain)))
             _wait_line(log if ready == node else tmp / f"{tag}_{ready}.log", READY[ready])
             time.sleep(rng.uniform(0.0, 0.3))
         t0 = time.monotonic()
@@ -264,7 +209,7 @@ def test_every_node_stops_cleanly_on_signals_at_random_moments(tmp_path):
     jobs = [(mode, i, counts[mode], random.Random(rng.random())) for i in range(max(counts.values()))
             for mode in modes if i < counts[mode]]
     t0 = time.monotonic()
-    zygote = Zygote()
+    zygote = Zygote(_users_environment())
     try:
         with ThreadPoolExecutor(PARALLEL) as pool:
             results = list(pool.map(lambda job: _trial(*job[:3], tmp_path, domains, job[3], zygote), jobs))
