@@ -66,15 +66,38 @@ if [ "$ROS" = 1 ]; then
   hash_of() { (cd "$1" && find . -path ./compat -prune -o -type f \( -name '*.msg' -o -name '*.srv' -o -name 'CMakeLists.txt' \
                -o -name 'package.xml' -o -name 'pyproject.toml' -o -name '*.cmake' \) -print | LC_ALL=C sort | xargs sha256sum \
                | sha256sum | cut -d' ' -f1); }
+  # The built wheels are kept by what they are built from (the sources' hash, Python's version, the ROS 2 wheels'
+  # versions): a new environment on a machine that built them once installs them in seconds (hsct_msgs' build is
+  # 70-80 s of the set-up's 2.5-3 min).  The wheel is relocatable: its libraries find the ROS wheels' through the
+  # LD_LIBRARY_PATH the wheels' bootstrap sets for each environment.  HSCT_WHEEL_CACHE=0 builds without it.
+  WHEELS="${XDG_CACHE_HOME:-$HOME/.cache}/hsct_sim/wheels"
+  BUILT_FROM=$("$PY" - <<'PYVERSIONS'
+import platform, sys
+from importlib import metadata
+ros = sorted(f"{d.metadata['Name']}=={d.version}" for d in metadata.distributions()
+             if (d.metadata["Name"] or "").lower().startswith("ros-"))
+print(sys.version, platform.machine(), *ros)
+PYVERSIONS
+)
   build_pkg() {   # build_pkg SOURCE_DIR IMPORT_NAME STAMP_NAME
-    local src=$1 mod=$2 stamp="$VENV/share/.hsct_build_stamps/$3" h
+    local src=$1 mod=$2 stamp="$VENV/share/.hsct_build_stamps/$3" h kept tmp
     h=$(hash_of "$src")
     if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$h" ] && "$PY" -c "import $mod" 2>/dev/null; then
       say "$3 is up to date"
       return
     fi
-    say "building $3 from $src (ament_cmake + rosidl_generate_interfaces into $VENV)"
-    "${PIP[@]}" install --no-compile -q --no-build-isolation --no-deps --force-reinstall "$src"
+    kept="$WHEELS/$3-$(printf '%s %s' "$h" "$BUILT_FROM" | sha256sum | cut -c1-16)"
+    if [ "${HSCT_WHEEL_CACHE:-1}" != 0 ] && compgen -G "$kept/*.whl" >/dev/null; then
+      say "installing $3 built before from the same sources and ROS 2 wheels ($kept)"
+    else
+      say "building $3 from $src (ament_cmake + rosidl_generate_interfaces into $VENV)"
+      mkdir -p "$WHEELS"
+      tmp=$(mktemp -d "$WHEELS/.building.XXXXXX")
+      "${PIP[@]}" wheel -q --no-build-isolation --no-deps -w "$tmp" "$src"
+      rm -rf "$kept"
+      mv -T "$tmp" "$kept" 2>/dev/null || rm -rf "$tmp"     # a set-up beside this one kept the same build first
+    fi
+    "${PIP[@]}" install --no-compile -q --no-deps --force-reinstall "$kept"/*.whl
     mkdir -p "$(dirname "$stamp")"
     echo "$h" > "$stamp"
   }

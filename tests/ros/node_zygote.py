@@ -63,7 +63,11 @@ class Zygote:
             self.proc.stdin.write(json.dumps({"log": str(log), "node": node, "args": [str(a) for a in args],
                                               "env": env}) + "\n")
             self.proc.stdin.flush()
-            return Forked(self, self.pids.get(timeout=30), log)
+            try:
+                return Forked(self, self.pids.get(timeout=30), log)
+            except queue.Empty:
+                raise AssertionError(f"the node zygote forked no {node} within 30 s (server status "
+                                     f"{self.proc.poll()})") from None
 
     def close(self):
         self.proc.stdin.close()
