@@ -89,14 +89,19 @@ PYVERSIONS
     kept="$WHEELS/$3-$(printf '%s %s' "$h" "$BUILT_FROM" | sha256sum | cut -c1-16)"
     if [ "${HSCT_WHEEL_CACHE:-1}" != 0 ] && compgen -G "$kept/*.whl" >/dev/null; then
       say "installing $3 built before from the same sources and ROS 2 wheels ($kept)"
-    else
-      say "building $3 from $src (ament_cmake + rosidl_generate_interfaces into $VENV)"
-      mkdir -p "$WHEELS"
-      tmp=$(mktemp -d "$WHEELS/.building.XXXXXX")
-      "${PIP[@]}" wheel -q --no-build-isolation --no-deps -w "$tmp" "$src"
-      rm -rf "$kept"
-      mv -T "$tmp" "$kept" 2>/dev/null || rm -rf "$tmp"     # a set-up beside this one kept the same build first
+      if "${PIP[@]}" install --no-compile -q --no-deps --force-reinstall "$kept"/*.whl; then
+        mkdir -p "$(dirname "$stamp")"
+        echo "$h" > "$stamp"
+        return
+      fi
+      say "the kept wheel of $3 did not install (damaged?): building it again"
     fi
+    say "building $3 from $src (ament_cmake + rosidl_generate_interfaces into $VENV)"
+    mkdir -p "$WHEELS"
+    tmp=$(mktemp -d "$WHEELS/.building.XXXXXX")
+    "${PIP[@]}" wheel -q --no-build-isolation --no-deps -w "$tmp" "$src"
+    rm -rf "$kept"
+    mv -T "$tmp" "$kept" 2>/dev/null || rm -rf "$tmp"     # a set-up beside this one kept the same build first
     "${PIP[@]}" install --no-compile -q --no-deps --force-reinstall "$kept"/*.whl
     mkdir -p "$(dirname "$stamp")"
     echo "$h" > "$stamp"
