@@ -1,10 +1,13 @@
-"""Start, watch and cleanly stop the nodes of a scenario (``hsct-sim launch``); no rclpy import.
+"""Start, watch and cleanly stop the nodes of a scenario (``hsct-sim launch``); rclpy imported (for the nodes it
+forks), never initialised.
 
 The PyPI wheels of ROS 2 have no ``ros2 launch``; this is the small part of it the project needs.
 A launch configuration is one standard ROS 2 parameter file with a section per node
-(``/hsct/dynamics``, ``/hsct/controller``, ``/hsct/recorder``); each node to start (:func:`plan`) is started as
-``python -m hsct_sim.ros.<node>_node --ros-args [--params-file FILE] [-p name:=value ...]`` (a plain scenario
-name has no file: its parameters are all ``-p``; nothing is written to /tmp).
+(``/hsct/dynamics``, ``/hsct/controller``, ``/hsct/recorder``); each node to start (:func:`plan`) is forked from
+this process once it imported the nodes' modules (:class:`ForkedNode`) and runs its module's ``main`` with
+``--ros-args [--params-file FILE] [-p name:=value ...]``, the command line ``python -m hsct_sim.ros.<node>_node``
+would be given (:meth:`Launch.command`; a plain scenario name has no file: its parameters are all ``-p``; nothing
+is written to /tmp).
 On a full ROS 2 installation ``ros2 launch hsct_sim hsct_sim.launch.py config:=FILE`` does the same.
 
 * DDS stays on loopback (:mod:`hsct_sim.ros.environment`: the shipped Fast DDS profile) unless the caller
@@ -26,12 +29,14 @@ On a full ROS 2 installation ``ros2 launch hsct_sim hsct_sim.launch.py config:=F
 from __future__ import annotations
 
 import contextlib
+import os
 import signal
 import subprocess
 import sys
 import threading
 import time
 from dataclasses import dataclass, field
+from importlib import import_module
 from pathlib import Path
 
 import yaml
@@ -40,7 +45,7 @@ from ..core.config_io import config_dir, parse_yaml
 from ..core.errors import HsctSimError
 from ..core.tables import DataFileError
 from .environment import describe, ros_environment
-from .shutdown import STOP_SIGNALS, block_stop_signals
+from .shutdown import STOP_SIGNALS
 
 READY_LINE = "recorder: ready"    # hsct_sim.ros.recorder_node.READY_LINE (not imported: it needs rclpy)
 RESULTS_LINE = "recorder: results written"      # hsct_sim.ros.recorder_node.RESULTS_LINE
@@ -188,15 +193,87 @@ def _param_arg(name, value) -> str:
 @dataclass
 class NodeProcess:
     name: str
-    popen: subprocess.Popen
+    popen: subprocess.Popen | ForkedNode
     lines: list = field(default_factory=list)
     ready: threading.Event = field(default_factory=threading.Event)
     thread: threading.Thread | None = None
 
 
+class ForkedNode:
+    """A node process forked from the launcher once it has imported the nodes' modules, used like a Popen (pid,
+    stdout, poll, wait, send_signal, returncode).  A node started as a new interpreter spends 1.5 s of CPU of its
+    1.6-2 s start importing (measured); forked, the launcher's one import serves all of them.
+
+    The child: its own session, the stop signals blocked until the node takes them over (as
+    :func:`~hsct_sim.ros.shutdown.block_stop_signals` gives a new interpreter), its output to the pipe the launcher
+    reads, the launch's environment, and ``gate`` (a pipe's read end, or None): the node's start waits for a byte
+    there (the controller, until the recorder hears the dynamics node); a stop signal while it waits ends it, 0.
+    """
+
+    def __init__(self, main, argv: list, env: dict, gate: int | None = None, not_its=()):
+        read_fd, write_fd = os.pipe()
+        for stream in (sys.stdout, sys.stderr):
+            stream.flush()                        # nothing of the launcher's buffers written again by the child
+        self.pid = os.fork()
+        if self.pid == 0:                         # the child: never returns
+            status = 1
+            try:
+                for fd in (read_fd, *not_its):    # the launcher's ends of its pipes and the others' outputs
+                    os.close(fd)
+                status = _forked_child(main, argv, env, write_fd, gate)
+            finally:
+                os._exit(status)
+        os.close(write_fd)
+        self.stdout = os.fdopen(read_fd, "r", encoding="utf-8", errors="replace")
+        self.returncode = None
+
+    def poll(self):
+        if self.returncode is None:
+            pid, status = os.waitpid(self.pid, os.WNOHANG)
+            if pid:
+                self.returncode = os.waitstatus_to_exitcode(status)
+        return self.returncode
+
+    def wait(self, timeout=None):
+        end = None if timeout is None else time.monotonic() + timeout
+        while self.poll() is None:
+            if end is not None and time.monotonic() > end:
+                raise subprocess.TimeoutExpired(f"pid {self.pid}", timeout)
+            time.sleep(0.01)
+        return self.returncode
+
+    def send_signal(self, sig):
+        if self.poll() is None:
+            os.kill(self.pid, sig)
+
+
+def _forked_child(main, argv, env, out_fd, gate) -> int:
+    """The forked node's life (see :class:`ForkedNode`): its status."""
+    from . import shutdown
+    os.setsid()
+    os.dup2(out_fd, 1)
+    os.dup2(out_fd, 2)
+    os.close(out_fd)
+    for stream in (sys.stdout, sys.stderr):
+        stream.reconfigure(line_buffering=True)     # the launcher echoes each line as it comes
+    os.environ.clear()
+    os.environ.update(env)
+    for s in STOP_SIGNALS:
+        signal.signal(s, signal.SIG_DFL)            # the launcher's handlers are not the node's
+    if gate is not None:
+        import select
+        while not select.select([gate], [], [], 0.05)[0]:
+            if set(signal.sigpending()) & set(STOP_SIGNALS):
+                return 0                            # stopped before it started: nothing was opened
+        os.close(gate)
+    shutdown.install()                              # takes the pending signals over, as a new interpreter's start does
+    sys.argv = list(argv)
+    return main(argv)
+
+
 class Launch:
     def __init__(self, config, nodes=None, overrides: dict | None = None, domain_id=None,
-                 timeout_s: float = 0.0, echo=True, python=sys.executable):
+                 timeout_s: float = 0.0, echo=True):
         self.config = config if isinstance(config, LaunchConfig) else resolve(str(config))
         self.sections = self.config.sections
         self.overrides = overrides or {}
@@ -204,7 +281,6 @@ class Launch:
         self.env = ros_environment(domain_id=domain_id)
         self.timeout_s = timeout_s
         self.echo = echo
-        self.python = python
         self.procs: dict[str, NodeProcess] = {}
         self._print_lock = threading.Lock()
         self.ready_timeout_s = 30.0
@@ -212,7 +288,7 @@ class Launch:
     def command(self, node: str) -> list:
         """The node's command line: its section of the file (if the file has one), then each parameter given
         otherwise (a scenario name's, the flags') as ``-p name:=value``."""
-        cmd = [self.python, "-m", NODE_MODULES[node], "--ros-args"]
+        cmd = [sys.executable, "-m", NODE_MODULES[node], "--ros-args"]
         if self.config.path is not None and node in self.sections:
             cmd += ["--params-file", str(self.config.path)]
         given = dict(self.sections.get(node, {})) if self.config.path is None else {}
@@ -232,22 +308,39 @@ class Launch:
                     print(f"[{proc.name}] {line}", flush=True)
 
     def start(self):
+        """Every node at once, forked after one import of their modules (:class:`ForkedNode`), all before any
+        thread of the launcher's starts: forked beside running
+        threads, a child could inherit a lock one of them held.  The controller starts commanding once the recorder
+        hears the dynamics node (its gate opened at the recorder's ready line), or 0.3 s after the dynamics node
+        without a recorder (its services created before clients look for them)."""
+        mains = {n: import_module(NODE_MODULES[n]).main for n in self.nodes}
+        gate = os.pipe() if "controller" in self.nodes else None
         for node in self.nodes:
-            # Started with SIGINT/SIGTERM blocked: one sent before the node took them over waits for it.  Here too,
+            # Forked with SIGINT/SIGTERM blocked: one sent before the node took them over waits for it.  Here too,
             # until the child is in self.procs: an interrupt between fork and that would leave it an orphan.
             with _stop_signals_held():
-                popen = subprocess.Popen(self.command(node), env=self.env, stdout=subprocess.PIPE,
-                                         stderr=subprocess.STDOUT, text=True, start_new_session=True,
-                                         preexec_fn=block_stop_signals)
-                proc = NodeProcess(node, popen)
-                self.procs[node] = proc
+                outputs = [p.popen.stdout.fileno() for p in self.procs.values()]
+                gate_ends = [] if gate is None else [gate[1]] if node == "controller" else list(gate)
+                blocked = signal.pthread_sigmask(signal.SIG_BLOCK, STOP_SIGNALS)
+                try:
+                    popen = ForkedNode(mains[node], [f"{node}_node", *self.command(node)[3:]], self.env,
+                                       gate[0] if node == "controller" else None, outputs + gate_ends)
+                finally:
+                    signal.pthread_sigmask(signal.SIG_SETMASK, blocked)
+                self.procs[node] = NodeProcess(node, popen)
+        if gate is not None:
+            os.close(gate[0])
+        for proc in self.procs.values():
             proc.thread = threading.Thread(target=self._pump, args=(proc,), daemon=True)
             proc.thread.start()
-            if node == "dynamics":
-                time.sleep(0.3)     # let it create its services before clients look for them
-            # Start commanding only once the recorder hears the dynamics node.
-            if node == "recorder" and "controller" in self.nodes and not proc.ready.wait(self.ready_timeout_s):
+        if gate is not None:
+            recorder = self.procs.get("recorder")
+            if recorder is None:
+                time.sleep(0.3)
+            elif not recorder.ready.wait(self.ready_timeout_s):
                 self._say(f"recorder not ready after {self.ready_timeout_s:g} s; starting the controller anyway")
+            os.write(gate[1], b"g")
+            os.close(gate[1])
 
     def stop(self, grace_s: float = 15.0) -> None:
         """SIGINT each running node in stop order, then SIGTERM, then SIGKILL."""
