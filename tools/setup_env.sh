@@ -97,7 +97,11 @@ PYVERSIONS
       say "the kept wheel of $3 did not install (damaged?): building it again"
     fi
     say "building $3 from $src (ament_cmake + rosidl_generate_interfaces into $VENV)"
-    mkdir -p "$WHEELS"
+    if ! { mkdir -p "$WHEELS" && [ -w "$WHEELS" ]; } 2>/dev/null; then
+      say "cannot keep the wheel in $WHEELS (not writable): building it for this environment only"
+      WHEELS=$(mktemp -d)
+      kept="$WHEELS/$3"
+    fi
     tmp=$(mktemp -d "$WHEELS/.building.XXXXXX")
     "${PIP[@]}" wheel -q --no-build-isolation --no-deps -w "$tmp" "$src"
     rm -rf "$kept"

@@ -6,7 +6,7 @@ A launch configuration is one standard ROS 2 parameter file with a section per n
 (``/hsct/dynamics``, ``/hsct/controller``, ``/hsct/recorder``); each node to start (:func:`plan`) is forked from
 this process once it imported the nodes' modules (:class:`ForkedNode`) and runs its module's ``main`` with
 ``--ros-args [--params-file FILE] [-p name:=value ...]``, the command line ``python -m hsct_sim.ros.<node>_node``
-would be given (:meth:`Launch.command`; a plain scenario name has no file: its parameters are all ``-p``; nothing
+would be given (:meth:`Launch.arguments`; a plain scenario name has no file: its parameters are all ``-p``; nothing
 is written to /tmp).
 On a full ROS 2 installation ``ros2 launch hsct_sim hsct_sim.launch.py config:=FILE`` does the same.
 
@@ -286,9 +286,13 @@ class Launch:
         self.ready_timeout_s = 30.0
 
     def command(self, node: str) -> list:
-        """The node's command line: its section of the file (if the file has one), then each parameter given
+        """The node's command line as ``python -m`` would run it (the forked node is given its :meth:`arguments`)."""
+        return [sys.executable, "-m", NODE_MODULES[node], *self.arguments(node)]
+
+    def arguments(self, node: str) -> list:
+        """The node's arguments: its section of the file (if the file has one), then each parameter given
         otherwise (a scenario name's, the flags') as ``-p name:=value``."""
-        cmd = [sys.executable, "-m", NODE_MODULES[node], "--ros-args"]
+        cmd = ["--ros-args"]
         if self.config.path is not None and node in self.sections:
             cmd += ["--params-file", str(self.config.path)]
         given = dict(self.sections.get(node, {})) if self.config.path is None else {}
@@ -323,7 +327,7 @@ class Launch:
                 gate_ends = [] if gate is None else [gate[1]] if node == "controller" else list(gate)
                 blocked = signal.pthread_sigmask(signal.SIG_BLOCK, STOP_SIGNALS)
                 try:
-                    popen = ForkedNode(mains[node], [f"{node}_node", *self.command(node)[3:]], self.env,
+                    popen = ForkedNode(mains[node], [f"{node}_node", *self.arguments(node)], self.env,
                                        gate[0] if node == "controller" else None, outputs + gate_ends)
                 finally:
                     signal.pthread_sigmask(signal.SIG_SETMASK, blocked)
